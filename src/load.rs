@@ -1,0 +1,179 @@
+//! Loads on the boom: the external inputs (total force, strip loads, tip
+//! force) and the paper's built-in rotor load, eq. (2) with §5's c_F(t, x̄).
+
+use crate::error::ParamError;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Number of equal strips the boom is divided into for `q_z[i]` and `w[i]`.
+pub const STRIPS: usize = 20;
+
+/// How the total force `F_z` is spread along the boom.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum LoadShape {
+    /// ½π sin(πx/L) per unit length of total 1 (the paper's c_Fx).
+    HalfSine,
+    /// 1/L per unit length.
+    Uniform,
+}
+
+impl LoadShape {
+    /// The FMU's `loadShape` code: 1 half-sine, 2 uniform.
+    pub fn from_code(code: i32) -> Result<Self, ParamError> {
+        match code {
+            1 => Ok(LoadShape::HalfSine),
+            2 => Ok(LoadShape::Uniform),
+            _ => Err(ParamError::new("loadShape", code.into(), "must be 1 (half-sine) or 2 (uniform)")),
+        }
+    }
+}
+
+/// The external loads (or their time derivatives), all positive up (+z).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Loads {
+    /// Total vertical force on the boom, spread by the [`LoadShape`] [N].
+    pub total: f64,
+    /// Load per length on each strip ((i−1)L/20, iL/20) [N/m].
+    pub strips: [f64; STRIPS],
+    /// Point force at the tip [N].
+    pub tip: f64,
+}
+
+impl Loads {
+    /// `self + rate · dt`, component by component.
+    pub fn advanced(&self, rate: &Loads, dt: f64) -> Loads {
+        let mut strips = self.strips;
+        for (s, r) in strips.iter_mut().zip(&rate.strips) {
+            *s += r * dt;
+        }
+        Loads { total: self.total + rate.total * dt, strips, tip: self.tip + rate.tip * dt }
+    }
+
+    /// Resultant vertical force [N] and its moment about the root [N·m].
+    pub fn resultant(&self, length: f64) -> (f64, f64) {
+        let width = length / STRIPS as f64;
+        let mut force = self.total + self.tip;
+        // Both load shapes are symmetric about mid-boom.
+        let mut moment = 0.5 * length * self.total + length * self.tip;
+        for (i, q) in self.strips.iter().enumerate() {
+            force += q * width;
+            moment += q * width * (i as f64 + 0.5) * width;
+        }
+        (force, moment)
+    }
+}
+
+/// The paper's rotor load: F_L = q∞ S_F / L · ½π α1 sin(πx̄) · g(t),
+/// g(t) = 1 + α2 [1 + α3 cos(φ + N Ω t)]^N, Ω = 2π f.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RotorLoad {
+    pub enabled: bool,
+    /// Rotor frequency f [Hz].
+    pub frequency: f64,
+    /// Number of blades N (harmonic of the blade passage and exponent).
+    pub blades: u32,
+    pub alpha1: f64,
+    pub alpha2: f64,
+    pub alpha3: f64,
+    /// Phase φ [rad].
+    pub phase: f64,
+    /// Free-stream dynamic pressure q∞ [Pa].
+    pub dynamic_pressure: f64,
+    /// Fuselage reference area S_F [m²].
+    pub fuselage_area: f64,
+}
+
+impl Default for RotorLoad {
+    /// Eq. (2) and §5 of the paper, with DESIGN §5's q∞ and S_F; disabled.
+    fn default() -> Self {
+        RotorLoad {
+            enabled: false,
+            frequency: 6.023,
+            blades: 4,
+            alpha1: 0.0189,
+            alpha2: -0.329,
+            alpha3: 0.7891,
+            phase: 0.15,
+            dynamic_pressure: 653.7,
+            fuselage_area: 4.269,
+        }
+    }
+}
+
+/// One harmonic of the rotor load's time factor: `amplitude · cos(frequency t + phase)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Harmonic {
+    /// Multiple m of the blade-passage frequency.
+    pub order: u32,
+    /// Angular frequency m N Ω [rad/s].
+    pub frequency: f64,
+    pub phase: f64,
+    pub amplitude: f64,
+}
+
+impl RotorLoad {
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let finite = [
+            ("rotor.f", self.frequency),
+            ("rotor.alpha1", self.alpha1),
+            ("rotor.alpha2", self.alpha2),
+            ("rotor.alpha3", self.alpha3),
+            ("rotor.phase", self.phase),
+            ("q_inf", self.dynamic_pressure),
+            ("S_F", self.fuselage_area),
+        ];
+        for (name, v) in finite {
+            ParamError::require(name, v, v.is_finite(), "must be finite")?;
+        }
+        let f = self.frequency;
+        ParamError::require("rotor.f", f, f >= 0.0, "must be >= 0")?;
+        let n = self.blades;
+        ParamError::require("rotor.N", n.into(), (1..=16).contains(&n), "must be 1…16 blades")
+    }
+
+    /// Ω = 2π f [rad/s].
+    pub fn angular_speed(&self) -> f64 {
+        2.0 * PI * self.frequency
+    }
+
+    /// Total rotor force scale q∞ S_F α1 [N]: the resultant is this times g(t).
+    pub fn force_scale(&self) -> f64 {
+        if self.enabled {
+            self.dynamic_pressure * self.fuselage_area * self.alpha1
+        } else {
+            0.0
+        }
+    }
+
+    /// The time factor g(t) evaluated directly from eq. (2).
+    pub fn time_factor(&self, t: f64) -> f64 {
+        let theta = self.phase + f64::from(self.blades) * self.angular_speed() * t;
+        1.0 + self.alpha2 * (1.0 + self.alpha3 * theta.cos()).powi(self.blades as i32)
+    }
+
+    /// g(t) = Σ_m G_m cos(m(φ + NΩt)), m = 0…N: the binomial expansion of
+    /// [1 + α3 cos θ]^N with cos^k θ = 2^{−k} Σ_j C(k, j) cos((k − 2j)θ).
+    pub fn harmonics(&self) -> Vec<Harmonic> {
+        let n = self.blades as usize;
+        let mut coeff = vec![0.0; n + 1];
+        for k in 0..=n {
+            let weight = binomial(n, k) * (0.5 * self.alpha3).powi(k as i32);
+            for j in 0..=k {
+                coeff[k.abs_diff(2 * j)] += weight * binomial(k, j);
+            }
+        }
+        let blade_rate = n as f64 * self.angular_speed();
+        (0..=n)
+            .map(|m| Harmonic {
+                order: m as u32,
+                frequency: m as f64 * blade_rate,
+                phase: m as f64 * self.phase,
+                amplitude: self.alpha2 * coeff[m] + if m == 0 { 1.0 } else { 0.0 },
+            })
+            .collect()
+    }
+}
+
+fn binomial(n: usize, k: usize) -> f64 {
+    (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
+}

@@ -1,0 +1,277 @@
+//! A boom in motion: the modal state, exact steps, and the outputs an
+//! engineer reads (tip motion, root loads by force summation, strain).
+
+use crate::boom::{Boom, BoomConfig};
+use crate::error::ParamError;
+use crate::load::{Loads, STRIPS};
+use crate::oscillator::StepCoefficients;
+use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
+
+/// Everything that changes in time: a plain value, snapshot with serde.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BoomState {
+    /// Time [s]; also the rotor's azimuth clock (ψ = Ω t).
+    pub time: f64,
+    /// Modal coordinates q_n [m] and their rates [m/s].
+    pub q: Vec<f64>,
+    pub q_dot: Vec<f64>,
+    /// External loads at `time`, and their rates (first-order hold).
+    pub loads: Loads,
+    pub rates: Loads,
+}
+
+/// Coefficients of one step size, for every mode.
+#[derive(Clone, Debug)]
+struct StepCache {
+    h: f64,
+    modes: Vec<StepCoefficients>,
+    /// (x, ẋ) response to each rotor harmonic m ≥ 1, per mode, amplitude included.
+    rotor: Vec<[Complex64; 2]>,
+}
+
+/// The simulated boom.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    boom: Boom,
+    state: BoomState,
+    /// Modal forces of the external loads at `time`, and their rates.
+    force: Vec<f64>,
+    force_rate: Vec<f64>,
+    /// e^{i m θ(time)} for m = 0…N: the rotor harmonics' phasors now.
+    phasors: Vec<Complex64>,
+    cache: Option<StepCache>,
+}
+
+/// Root loads: shear [N], bending moment [N·m], bottom-fibre strain [1].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RootLoads {
+    pub shear: f64,
+    pub moment: f64,
+    pub strain: f64,
+}
+
+impl Simulation {
+    /// A boom at rest at t = 0 with no external load.
+    pub fn new(config: BoomConfig) -> Result<Simulation, ParamError> {
+        let boom = Boom::new(config)?;
+        let n = boom.modes.len();
+        let state = BoomState { q: vec![0.0; n], q_dot: vec![0.0; n], ..BoomState::default() };
+        let mut sim =
+            Simulation { boom, state, force: vec![0.0; n], force_rate: vec![0.0; n], phasors: Vec::new(), cache: None };
+        sim.update_phasors();
+        Ok(sim)
+    }
+
+    pub fn boom(&self) -> &Boom {
+        &self.boom
+    }
+
+    pub fn state(&self) -> &BoomState {
+        &self.state
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// Restores a state of this same boom (as taken by [`Simulation::state`]).
+    pub fn set_state(&mut self, state: BoomState) -> Result<(), ParamError> {
+        let n = self.boom.modes.len();
+        if state.q.len() != n || state.q_dot.len() != n {
+            return Err(ParamError::new("nModes", state.q.len() as f64, format!("state has another mode count than {n}")));
+        }
+        self.state = state;
+        self.force = self.project(&self.state.loads);
+        self.force_rate = self.project(&self.state.rates);
+        self.update_phasors();
+        Ok(())
+    }
+
+    /// Initial modal displacements and velocities (the paper's φ, ξ
+    /// projected on the modes); missing entries are zero.
+    pub fn set_initial_modes(&mut self, q: &[f64], q_dot: &[f64]) {
+        for (n, (x, v)) in self.state.q.iter_mut().zip(self.state.q_dot.iter_mut()).enumerate() {
+            *x = q.get(n).copied().unwrap_or(0.0);
+            *v = q_dot.get(n).copied().unwrap_or(0.0);
+        }
+    }
+
+    /// Holds `loads` from now on (rates stay as they are).
+    pub fn set_loads(&mut self, loads: Loads) {
+        self.state.loads = loads;
+        self.force = self.project(&loads);
+    }
+
+    /// Rates of the loads over the coming steps (first-order hold).
+    pub fn set_load_rates(&mut self, rates: Loads) {
+        self.state.rates = rates;
+        self.force_rate = self.project(&rates);
+    }
+
+    /// Generalised modal forces of a load set.
+    fn project(&self, loads: &Loads) -> Vec<f64> {
+        let active_strips = loads.strips.iter().any(|&q| q != 0.0);
+        self.boom
+            .modes
+            .iter()
+            .map(|m| {
+                let mut f = m.per_total * loads.total + m.per_tip * loads.tip;
+                if active_strips {
+                    f += m.per_strip.iter().zip(&loads.strips).map(|(p, q)| p * q).sum::<f64>();
+                }
+                f
+            })
+            .collect()
+    }
+
+    fn update_phasors(&mut self) {
+        let count = self.boom.harmonics.len();
+        let base = Complex64::from_polar(1.0, self.boom.rotor_angle(self.state.time));
+        self.phasors.clear();
+        let mut z = Complex64::new(1.0, 0.0);
+        for _ in 0..count {
+            self.phasors.push(z);
+            z *= base;
+        }
+    }
+
+    fn step_cache(&mut self, h: f64) -> &StepCache {
+        if self.cache.as_ref().is_none_or(|c| c.h != h) {
+            let boom = &self.boom;
+            let orders = boom.harmonics.iter().skip(1);
+            let rotor = boom
+                .modes
+                .iter()
+                .flat_map(|m| {
+                    orders.clone().zip(&m.rotor[1..]).map(move |(harm, amp)| {
+                        m.oscillator.harmonic_response(h, harm.frequency).map(|r| r * *amp)
+                    })
+                })
+                .collect();
+            let modes = boom.modes.iter().map(|m| m.oscillator.coefficients(h)).collect();
+            self.cache = Some(StepCache { h, modes, rotor });
+        }
+        self.cache.as_ref().expect("cache was just filled")
+    }
+
+    /// Advances by `h` > 0 exactly: inputs held (or ramped at their rates)
+    /// over the step, the rotor load integrated in closed form.
+    pub fn step(&mut self, h: f64) {
+        self.step_cache(h);
+        let cache = self.cache.as_ref().expect("filled by step_cache");
+        let harmonics = self.phasors.len().saturating_sub(1);
+        let state = &mut self.state;
+        for (n, c) in cache.modes.iter().enumerate() {
+            let mode = &self.boom.modes[n];
+            let f0 = self.force[n] + mode.rotor.first().copied().unwrap_or(0.0);
+            let f1 = self.force_rate[n];
+            let (x, v) = (state.q[n], state.q_dot[n]);
+            let mut x1 = c.phi[0][0] * x + c.phi[0][1] * v + c.hold[0] * f0 + c.ramp[0] * f1;
+            let mut v1 = c.phi[1][0] * x + c.phi[1][1] * v + c.hold[1] * f0 + c.ramp[1] * f1;
+            let responses = &cache.rotor[n * harmonics..(n + 1) * harmonics];
+            for (z, [dx, dv]) in self.phasors[1..].iter().zip(responses) {
+                x1 += (z * dx).re;
+                v1 += (z * dv).re;
+            }
+            state.q[n] = x1;
+            state.q_dot[n] = v1;
+        }
+        state.time += h;
+        if self.force_rate.iter().any(|&r| r != 0.0) {
+            state.loads = state.loads.advanced(&state.rates, h);
+            for (f, r) in self.force.iter_mut().zip(&self.force_rate) {
+                *f += r * h;
+            }
+        }
+        if harmonics > 0 {
+            self.update_phasors();
+        }
+    }
+
+    /// Modal force of mode n now: external loads plus the rotor load.
+    fn modal_force(&self, n: usize) -> f64 {
+        let rotor = &self.boom.modes[n].rotor;
+        self.force[n] + rotor.iter().zip(&self.phasors).map(|(a, z)| a * z.re).sum::<f64>()
+    }
+
+    /// q̈_n from the equation of motion.
+    pub fn modal_acceleration(&self, n: usize) -> f64 {
+        let osc = self.boom.modes[n].oscillator;
+        let (x, v) = (self.state.q[n], self.state.q_dot[n]);
+        self.modal_force(n) - 2.0 * osc.zeta * osc.omega * v - osc.omega * osc.omega * x
+    }
+
+    /// Σ_n c_n(mode) · s_n for a per-mode weight and a per-mode signal.
+    fn modal_sum(&self, weight: impl Fn(&crate::boom::Mode) -> f64, signal: impl Fn(usize) -> f64) -> f64 {
+        self.boom.modes.iter().enumerate().map(|(n, m)| weight(m) * signal(n)).sum()
+    }
+
+    /// Tip deflection w(L) [m].
+    pub fn tip_deflection(&self) -> f64 {
+        self.modal_sum(|m| m.tip, |n| self.state.q[n])
+    }
+
+    /// Tip velocity [m/s].
+    pub fn tip_velocity(&self) -> f64 {
+        self.modal_sum(|m| m.tip, |n| self.state.q_dot[n])
+    }
+
+    /// Tip acceleration [m/s²].
+    pub fn tip_acceleration(&self) -> f64 {
+        self.modal_sum(|m| m.tip, |n| self.modal_acceleration(n))
+    }
+
+    /// Deflection w(x) at any x ∈ [0, L] [m].
+    pub fn deflection(&self, x: f64) -> f64 {
+        let xi = x / self.boom.section.length;
+        self.modal_sum(|m| m.shape.value(xi), |n| self.state.q[n])
+    }
+
+    /// Deflection at the centre of strip i (0-based) [m].
+    pub fn strip_deflection(&self, i: usize) -> f64 {
+        self.modal_sum(|m| m.at_strips[i], |n| self.state.q[n])
+    }
+
+    /// Deflections at all strip centres [m].
+    pub fn strip_deflections(&self) -> [f64; STRIPS] {
+        std::array::from_fn(|i| self.strip_deflection(i))
+    }
+
+    /// Resultant and root moment of all applied loads (external and rotor).
+    fn applied_resultant(&self) -> (f64, f64) {
+        let length = self.boom.section.length;
+        let (force, moment) = self.state.loads.resultant(length);
+        let rotor = self.boom.config.rotor.force_scale()
+            * self.boom.harmonics.iter().zip(&self.phasors).map(|(h, z)| h.amplitude * z.re).sum::<f64>();
+        // The rotor load is the half-sine shape: resultant at mid-boom.
+        (force + rotor, moment + 0.5 * length * rotor)
+    }
+
+    /// Root shear, moment and strain by force summation: the applied loads
+    /// minus the inertia loads m_L ẅ, exact in the static limit for any mode count.
+    pub fn root_loads(&self) -> RootLoads {
+        let sec = &self.boom.section;
+        let (applied_force, applied_moment) = self.applied_resultant();
+        let inertia = sec.mass_per_length * sec.length;
+        let shear = applied_force - inertia * self.modal_sum(|m| m.area, |n| self.modal_acceleration(n));
+        let moment = applied_moment
+            - inertia * sec.length * self.modal_sum(|m| m.moment_arm, |n| self.modal_acceleration(n));
+        RootLoads { shear, moment, strain: 0.5 * sec.diameter * moment / sec.rigidity }
+    }
+
+    /// Root moment from the mode shapes' curvature, EI w''(0): converges
+    /// slowly with the mode count; kept to compare against force summation.
+    pub fn curvature_root_moment(&self) -> f64 {
+        let sec = &self.boom.section;
+        sec.rigidity / (sec.length * sec.length) * self.modal_sum(|m| m.shape.derivative(2, 0.0), |n| self.state.q[n])
+    }
+
+    /// Mechanical energy ½ m_L L Σ (q̇² + ω² q²) [J] (orthonormal modes).
+    pub fn energy(&self) -> f64 {
+        let sec = &self.boom.section;
+        let sum = self.modal_sum(|m| m.oscillator.omega.powi(2), |n| self.state.q[n].powi(2))
+            + self.modal_sum(|_| 1.0, |n| self.state.q_dot[n].powi(2));
+        0.5 * sec.mass_per_length * sec.length * sum
+    }
+}
