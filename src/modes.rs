@@ -129,9 +129,8 @@ impl ModeShape {
         let cos_part = PI * (1.0 + ca) / (p2 - a * a);
         let sin_part = PI * sa / (p2 - a * a);
         let exp_part = PI * (1.0 + (-a).exp()) / (p2 + a * a);
-        let integral = cos_part - self.sigma * sin_part
-            - 0.5 * self.grow * exp_part
-            - 0.5 * (1.0 + self.sigma) * exp_part;
+        let integral =
+            cos_part - self.sigma * sin_part - 0.5 * self.grow * exp_part - 0.5 * (1.0 + self.sigma) * exp_part;
         0.5 * PI * integral
     }
 }

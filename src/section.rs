@@ -119,11 +119,8 @@ impl BoomGeometry {
         for (name, v) in positive {
             ParamError::require(name, v, v.is_finite() && v > 0.0, "must be finite and > 0")?;
         }
-        let non_negative = [
-            ("delta_s", self.stringer_thickness),
-            ("L_s", self.stringer_length),
-            ("m_c", self.equipment_mass),
-        ];
+        let non_negative =
+            [("delta_s", self.stringer_thickness), ("L_s", self.stringer_length), ("m_c", self.equipment_mass)];
         for (name, v) in non_negative {
             ParamError::require(name, v, v.is_finite() && v >= 0.0, "must be finite and >= 0")?;
         }

@@ -40,6 +40,8 @@ pub struct Simulation {
     force_rate: Vec<f64>,
     /// e^{i m θ(time)} for m = 0…N: the rotor harmonics' phasors now.
     phasors: Vec<Complex64>,
+    /// Rounding carried by the compensated sum of the step sizes.
+    time_carry: f64,
     cache: Option<StepCache>,
 }
 
@@ -57,8 +59,15 @@ impl Simulation {
         let boom = Boom::new(config)?;
         let n = boom.modes.len();
         let state = BoomState { q: vec![0.0; n], q_dot: vec![0.0; n], ..BoomState::default() };
-        let mut sim =
-            Simulation { boom, state, force: vec![0.0; n], force_rate: vec![0.0; n], phasors: Vec::new(), cache: None };
+        let mut sim = Simulation {
+            boom,
+            state,
+            force: vec![0.0; n],
+            force_rate: vec![0.0; n],
+            phasors: Vec::new(),
+            time_carry: 0.0,
+            cache: None,
+        };
         sim.update_phasors();
         Ok(sim)
     }
@@ -79,9 +88,14 @@ impl Simulation {
     pub fn set_state(&mut self, state: BoomState) -> Result<(), ParamError> {
         let n = self.boom.modes.len();
         if state.q.len() != n || state.q_dot.len() != n {
-            return Err(ParamError::new("nModes", state.q.len() as f64, format!("state has another mode count than {n}")));
+            return Err(ParamError::new(
+                "nModes",
+                state.q.len() as f64,
+                format!("state has another mode count than {n}"),
+            ));
         }
         self.state = state;
+        self.time_carry = 0.0;
         self.force = self.project(&self.state.loads);
         self.force_rate = self.project(&self.state.rates);
         self.update_phasors();
@@ -144,9 +158,10 @@ impl Simulation {
                 .modes
                 .iter()
                 .flat_map(|m| {
-                    orders.clone().zip(&m.rotor[1..]).map(move |(harm, amp)| {
-                        m.oscillator.harmonic_response(h, harm.frequency).map(|r| r * *amp)
-                    })
+                    orders
+                        .clone()
+                        .zip(m.rotor.iter().skip(1))
+                        .map(move |(harm, amp)| m.oscillator.harmonic_response(h, harm.frequency).map(|r| r * *amp))
                 })
                 .collect();
             let modes = boom.modes.iter().map(|m| m.oscillator.coefficients(h)).collect();
@@ -170,14 +185,19 @@ impl Simulation {
             let mut x1 = c.phi[0][0] * x + c.phi[0][1] * v + c.hold[0] * f0 + c.ramp[0] * f1;
             let mut v1 = c.phi[1][0] * x + c.phi[1][1] * v + c.hold[1] * f0 + c.ramp[1] * f1;
             let responses = &cache.rotor[n * harmonics..(n + 1) * harmonics];
-            for (z, [dx, dv]) in self.phasors[1..].iter().zip(responses) {
+            for (z, [dx, dv]) in self.phasors.iter().skip(1).zip(responses) {
                 x1 += (z * dx).re;
                 v1 += (z * dv).re;
             }
             state.q[n] = x1;
             state.q_dot[n] = v1;
         }
-        state.time += h;
+        // Compensated (Kahan) sum: the rotor phase N Ω t must not drift
+        // with the rounding of thousands of step sizes.
+        let increment = h - self.time_carry;
+        let time = state.time + increment;
+        self.time_carry = (time - state.time) - increment;
+        state.time = time;
         if self.force_rate.iter().any(|&r| r != 0.0) {
             state.loads = state.loads.advanced(&state.rates, h);
             for (f, r) in self.force.iter_mut().zip(&self.force_rate) {
@@ -255,8 +275,8 @@ impl Simulation {
         let (applied_force, applied_moment) = self.applied_resultant();
         let inertia = sec.mass_per_length * sec.length;
         let shear = applied_force - inertia * self.modal_sum(|m| m.area, |n| self.modal_acceleration(n));
-        let moment = applied_moment
-            - inertia * sec.length * self.modal_sum(|m| m.moment_arm, |n| self.modal_acceleration(n));
+        let moment =
+            applied_moment - inertia * sec.length * self.modal_sum(|m| m.moment_arm, |n| self.modal_acceleration(n));
         RootLoads { shear, moment, strain: 0.5 * sec.diameter * moment / sec.rigidity }
     }
 

@@ -8,9 +8,7 @@ use tailboom::modes::{root, ModeShape, Roots};
 fn quad(f: impl Fn(f64) -> f64) -> f64 {
     let rule = GaussLegendre::new(40).unwrap();
     let panels = 64;
-    (0..panels)
-        .map(|k| rule.integrate(k as f64 / panels as f64, (k + 1) as f64 / panels as f64, &f))
-        .sum()
+    (0..panels).map(|k| rule.integrate(k as f64 / panels as f64, (k + 1) as f64 / panels as f64, &f)).sum()
 }
 
 /// The paper's formula evaluated literally (accurate only for small a).
