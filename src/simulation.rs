@@ -1,7 +1,7 @@
 //! A boom in motion: the modal state, exact steps, and the outputs an
 //! engineer reads (tip motion, root loads by force summation, strain).
 
-use crate::boom::{Boom, BoomConfig};
+use crate::boom::{Boom, BoomConfig, Mode};
 use crate::error::ParamError;
 use crate::load::{Loads, STRIPS};
 use crate::oscillator::StepCoefficients;
@@ -36,10 +36,14 @@ pub struct Simulation {
     boom: Boom,
     state: BoomState,
     /// Modal forces of the external loads at `time`, and their rates.
-    force: Vec<f64>,
-    force_rate: Vec<f64>,
+    force: ModalLoad,
+    force_rate: ModalLoad,
     /// e^{i m θ(time)} for m = 0…N: the rotor harmonics' phasors now.
     phasors: Vec<Complex64>,
+    /// Constant (m = 0) part of the rotor load's modal force, per mode.
+    rotor_mean: Vec<f64>,
+    /// Whether any load rate is non-zero (first-order hold active).
+    ramping: bool,
     /// Rounding carried by the compensated sum of the step sizes.
     time_carry: f64,
     cache: Option<StepCache>,
@@ -59,12 +63,15 @@ impl Simulation {
         let boom = Boom::new(config)?;
         let n = boom.modes.len();
         let state = BoomState { q: vec![0.0; n], q_dot: vec![0.0; n], ..BoomState::default() };
+        let rotor_mean = boom.modes.iter().map(|m| m.rotor.first().copied().unwrap_or(0.0)).collect();
         let mut sim = Simulation {
             boom,
             state,
-            force: vec![0.0; n],
-            force_rate: vec![0.0; n],
+            force: ModalLoad::new(n),
+            force_rate: ModalLoad::new(n),
             phasors: Vec::new(),
+            rotor_mean,
+            ramping: false,
             time_carry: 0.0,
             cache: None,
         };
@@ -96,8 +103,9 @@ impl Simulation {
         }
         self.state = state;
         self.time_carry = 0.0;
-        self.force = self.project(&self.state.loads);
-        self.force_rate = self.project(&self.state.rates);
+        self.force.update(&self.boom.modes, None, &self.state.loads);
+        self.force_rate.update(&self.boom.modes, None, &self.state.rates);
+        self.ramping = self.state.rates != Loads::default();
         self.update_phasors();
         Ok(())
     }
@@ -112,31 +120,24 @@ impl Simulation {
     }
 
     /// Holds `loads` from now on (rates stay as they are).
-    pub fn set_loads(&mut self, loads: Loads) {
-        self.state.loads = loads;
-        self.force = self.project(&loads);
+    pub fn set_loads(&mut self, loads: &Loads) {
+        self.force.update(&self.boom.modes, Some(&self.state.loads), loads);
+        self.state.loads = *loads;
+    }
+
+    /// Holds a new total force `F_z` and tip force, strip loads unchanged:
+    /// two multiply-adds per mode.
+    pub fn set_point_loads(&mut self, total: f64, tip: f64) {
+        self.state.loads.total = total;
+        self.state.loads.tip = tip;
+        self.force.update_points(&self.boom.modes, total, tip);
     }
 
     /// Rates of the loads over the coming steps (first-order hold).
-    pub fn set_load_rates(&mut self, rates: Loads) {
-        self.state.rates = rates;
-        self.force_rate = self.project(&rates);
-    }
-
-    /// Generalised modal forces of a load set.
-    fn project(&self, loads: &Loads) -> Vec<f64> {
-        let active_strips = loads.strips.iter().any(|&q| q != 0.0);
-        self.boom
-            .modes
-            .iter()
-            .map(|m| {
-                let mut f = m.per_total * loads.total + m.per_tip * loads.tip;
-                if active_strips {
-                    f += m.per_strip.iter().zip(&loads.strips).map(|(p, q)| p * q).sum::<f64>();
-                }
-                f
-            })
-            .collect()
+    pub fn set_load_rates(&mut self, rates: &Loads) {
+        self.force_rate.update(&self.boom.modes, Some(&self.state.rates), rates);
+        self.state.rates = *rates;
+        self.ramping = *rates != Loads::default();
     }
 
     fn update_phasors(&mut self) {
@@ -175,19 +176,21 @@ impl Simulation {
     pub fn step(&mut self, h: f64) {
         self.step_cache(h);
         let cache = self.cache.as_ref().expect("filled by step_cache");
-        let harmonics = self.phasors.len().saturating_sub(1);
+        let rotor_phasors = self.phasors.get(1..).unwrap_or(&[]);
+        let harmonics = rotor_phasors.len();
         let state = &mut self.state;
-        for (n, c) in cache.modes.iter().enumerate() {
-            let mode = &self.boom.modes[n];
-            let f0 = self.force[n] + mode.rotor.first().copied().unwrap_or(0.0);
-            let f1 = self.force_rate[n];
+        let per_mode = cache.modes.iter().zip(&self.force.modal).zip(&self.force_rate.modal).zip(&self.rotor_mean);
+        for (n, (((c, &f), &f1), &mean)) in per_mode.enumerate() {
+            let f0 = f + mean;
             let (x, v) = (state.q[n], state.q_dot[n]);
             let mut x1 = c.phi[0][0] * x + c.phi[0][1] * v + c.hold[0] * f0 + c.ramp[0] * f1;
             let mut v1 = c.phi[1][0] * x + c.phi[1][1] * v + c.hold[1] * f0 + c.ramp[1] * f1;
-            let responses = &cache.rotor[n * harmonics..(n + 1) * harmonics];
-            for (z, [dx, dv]) in self.phasors.iter().skip(1).zip(responses) {
-                x1 += (z * dx).re;
-                v1 += (z * dv).re;
+            if harmonics > 0 {
+                let responses = &cache.rotor[n * harmonics..(n + 1) * harmonics];
+                for (z, [dx, dv]) in rotor_phasors.iter().zip(responses) {
+                    x1 += (z * dx).re;
+                    v1 += (z * dv).re;
+                }
             }
             state.q[n] = x1;
             state.q_dot[n] = v1;
@@ -198,11 +201,9 @@ impl Simulation {
         let time = state.time + increment;
         self.time_carry = (time - state.time) - increment;
         state.time = time;
-        if self.force_rate.iter().any(|&r| r != 0.0) {
+        if self.ramping {
             state.loads = state.loads.advanced(&state.rates, h);
-            for (f, r) in self.force.iter_mut().zip(&self.force_rate) {
-                *f += r * h;
-            }
+            self.force.advance(&self.force_rate, h);
         }
         if harmonics > 0 {
             self.update_phasors();
@@ -212,7 +213,7 @@ impl Simulation {
     /// Modal force of mode n now: external loads plus the rotor load.
     fn modal_force(&self, n: usize) -> f64 {
         let rotor = &self.boom.modes[n].rotor;
-        self.force[n] + rotor.iter().zip(&self.phasors).map(|(a, z)| a * z.re).sum::<f64>()
+        self.force.modal[n] + rotor.iter().zip(&self.phasors).map(|(a, z)| a * z.re).sum::<f64>()
     }
 
     /// q̈_n from the equation of motion.
@@ -223,7 +224,7 @@ impl Simulation {
     }
 
     /// Σ_n c_n(mode) · s_n for a per-mode weight and a per-mode signal.
-    fn modal_sum(&self, weight: impl Fn(&crate::boom::Mode) -> f64, signal: impl Fn(usize) -> f64) -> f64 {
+    fn modal_sum(&self, weight: impl Fn(&Mode) -> f64, signal: impl Fn(usize) -> f64) -> f64 {
         self.boom.modes.iter().enumerate().map(|(n, m)| weight(m) * signal(n)).sum()
     }
 
@@ -293,5 +294,46 @@ impl Simulation {
         let sum = self.modal_sum(|m| m.oscillator.omega.powi(2), |n| self.state.q[n].powi(2))
             + self.modal_sum(|_| 1.0, |n| self.state.q_dot[n].powi(2));
         0.5 * sec.mass_per_length * sec.length * sum
+    }
+}
+
+/// A load set projected on the modes. The strip part is kept apart so that
+/// a new `F_z` or tip force costs two multiply-adds per mode, and strips
+/// cost 20 per mode only when they change.
+#[derive(Clone, Debug)]
+struct ModalLoad {
+    /// Modal force of the strip loads alone.
+    strips: Vec<f64>,
+    /// Modal force of all the loads.
+    modal: Vec<f64>,
+}
+
+impl ModalLoad {
+    fn new(modes: usize) -> Self {
+        ModalLoad { strips: vec![0.0; modes], modal: vec![0.0; modes] }
+    }
+
+    /// Projects `new`; the strips only if they differ from `old` (or no `old`).
+    fn update(&mut self, modes: &[Mode], old: Option<&Loads>, new: &Loads) {
+        if old.is_none_or(|o| o.strips != new.strips) {
+            for (s, m) in self.strips.iter_mut().zip(modes) {
+                *s = m.per_strip.iter().zip(&new.strips).map(|(p, q)| p * q).sum();
+            }
+        }
+        self.update_points(modes, new.total, new.tip);
+    }
+
+    /// Projects new point loads onto the modes, with the strip part kept.
+    fn update_points(&mut self, modes: &[Mode], total: f64, tip: f64) {
+        for ((f, m), s) in self.modal.iter_mut().zip(modes).zip(&self.strips) {
+            *f = m.per_total * total + m.per_tip * tip + s;
+        }
+    }
+
+    /// Follows the loads along their rates for `dt`.
+    fn advance(&mut self, rate: &ModalLoad, dt: f64) {
+        for (f, r) in self.modal.iter_mut().zip(&rate.modal).chain(self.strips.iter_mut().zip(&rate.strips)) {
+            *f += r * dt;
+        }
     }
 }

@@ -8,7 +8,7 @@ use tailboom::{BoomConfig, LoadShape, Loads, Roots, Simulation};
 fn at_rest(modes: usize, shape: LoadShape, loads: Loads) -> Simulation {
     let config = BoomConfig { modes, zeta: 0.3, load_shape: shape, ..BoomConfig::default() };
     let mut sim = Simulation::new(config).unwrap();
-    sim.set_loads(loads);
+    sim.set_loads(&loads);
     for _ in 0..300 {
         sim.step(0.01);
     }

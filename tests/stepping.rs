@@ -38,7 +38,7 @@ fn step_response_equals_duhamel_for_any_step_size() {
     for zeta in [0.0, 0.02] {
         for h in [1e-4, 1e-3, 1e-2, 0.1] {
             let mut sim = Simulation::new(config(zeta)).unwrap();
-            sim.set_loads(Loads { total: 1000.0, ..Loads::default() });
+            sim.set_loads(&Loads { total: 1000.0, ..Loads::default() });
             let (mut done, mut steps) = (0.0, 0);
             for t in [0.01, 0.1, 1.0] {
                 if t < h {
@@ -62,7 +62,7 @@ fn step_response_equals_duhamel_for_any_step_size() {
 fn one_step_of_2h_equals_two_steps_of_h() {
     let mut a = Simulation::new(config(0.05)).unwrap();
     a.set_initial_modes(&[1e-3, -2e-4], &[0.01, 0.3]);
-    a.set_loads(Loads { total: 300.0, tip: -50.0, ..Loads::default() });
+    a.set_loads(&Loads { total: 300.0, tip: -50.0, ..Loads::default() });
     let mut b = a.clone();
     a.step(0.02);
     b.step(0.01);
@@ -81,7 +81,7 @@ fn ramp_input_with_rates_is_exact() {
     let rate = 2000.0;
     for h in [1e-3, 0.05] {
         let mut sim = Simulation::new(config(0.0)).unwrap();
-        sim.set_load_rates(Loads { total: rate, ..Loads::default() });
+        sim.set_load_rates(&Loads { total: rate, ..Loads::default() });
         run(&mut sim, h, 0.5);
         let t = sim.time();
         let exact: f64 = sim
