@@ -10,6 +10,7 @@
 pub mod analysis;
 pub mod boom;
 pub mod error;
+pub mod fmi;
 pub mod load;
 pub mod modes;
 pub mod oscillator;

@@ -110,6 +110,25 @@ impl Simulation {
         Ok(())
     }
 
+    /// Moves the clock to `time` (e.g. the master's communication point),
+    /// the state unchanged.
+    pub fn set_time(&mut self, time: f64) {
+        if time != self.state.time {
+            self.state.time = time;
+            self.time_carry = 0.0;
+            self.update_phasors();
+        }
+    }
+
+    /// The same boom with a new configuration of the same modes (damping,
+    /// loads), continuing from the current state.
+    pub fn reconfigure(&mut self, config: BoomConfig) -> Result<(), ParamError> {
+        let mut next = Simulation::new(config)?;
+        next.set_state(self.state.clone())?;
+        *self = next;
+        Ok(())
+    }
+
     /// Initial modal displacements and velocities (the paper's φ, ξ
     /// projected on the modes); missing entries are zero.
     pub fn set_initial_modes(&mut self, q: &[f64], q_dot: &[f64]) {
@@ -272,12 +291,26 @@ impl Simulation {
     /// Root shear, moment and strain by force summation: the applied loads
     /// minus the inertia loads m_L ẅ, exact in the static limit for any mode count.
     pub fn root_loads(&self) -> RootLoads {
+        let (force, moment) = self.applied_resultant();
+        self.root_from(force, moment, |n| self.modal_acceleration(n))
+    }
+
+    /// The jump of (tip acceleration, root loads) when `loads` are added at
+    /// an instant: the direct feedthrough, i.e. the exact partial derivatives
+    /// of those outputs with respect to the loads (the model is linear).
+    pub fn feedthrough(&self, loads: &Loads) -> (f64, RootLoads) {
+        let mut modal = ModalLoad::new(self.boom.modes.len());
+        modal.update(&self.boom.modes, None, loads);
+        let (force, moment) = loads.resultant(self.boom.section.length);
+        let tip = self.modal_sum(|m| m.tip, |n| modal.modal[n]);
+        (tip, self.root_from(force, moment, |n| modal.modal[n]))
+    }
+
+    fn root_from(&self, force: f64, moment: f64, accel: impl Fn(usize) -> f64) -> RootLoads {
         let sec = &self.boom.section;
-        let (applied_force, applied_moment) = self.applied_resultant();
         let inertia = sec.mass_per_length * sec.length;
-        let shear = applied_force - inertia * self.modal_sum(|m| m.area, |n| self.modal_acceleration(n));
-        let moment =
-            applied_moment - inertia * sec.length * self.modal_sum(|m| m.moment_arm, |n| self.modal_acceleration(n));
+        let shear = force - inertia * self.modal_sum(|m| m.area, &accel);
+        let moment = moment - inertia * sec.length * self.modal_sum(|m| m.moment_arm, &accel);
         RootLoads { shear, moment, strain: 0.5 * sec.diameter * moment / sec.rigidity }
     }
 

@@ -1,0 +1,500 @@
+//! The FMI 2.0 C ABI: the only `unsafe` in the crate. Every function checks
+//! its pointers and the state machine, runs the body under `catch_unwind`
+//! (a panic becomes fmi2Fatal and poisons the instance), reports through the
+//! logger callback, and delegates to [`Instance`].
+#![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc)]
+
+use super::calls::Call;
+use super::instance::{refuse, Instance, Outcome, Phase, Status};
+use super::snapshot::Snapshot;
+use super::variables::{Kind, Value};
+use super::xml::{guid, model_hash};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+pub type fmi2Component = *mut c_void;
+pub type fmi2ComponentEnvironment = *mut c_void;
+pub type fmi2FMUstate = *mut c_void;
+pub type fmi2ValueReference = u32;
+pub type fmi2Real = f64;
+pub type fmi2Integer = c_int;
+pub type fmi2Boolean = c_int;
+pub type fmi2String = *const c_char;
+pub type fmi2Byte = c_char;
+pub type fmi2Status = c_int;
+
+pub type fmi2CallbackLogger =
+    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+
+#[repr(C)]
+pub struct fmi2CallbackFunctions {
+    pub logger: Option<fmi2CallbackLogger>,
+    pub allocateMemory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    pub freeMemory: Option<unsafe extern "C" fn(*mut c_void)>,
+    pub stepFinished: Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status)>,
+    pub componentEnvironment: fmi2ComponentEnvironment,
+}
+
+const OK: fmi2Status = Status::Ok as fmi2Status;
+const ERROR: fmi2Status = Status::Error as fmi2Status;
+const FATAL: fmi2Status = Status::Fatal as fmi2Status;
+const CO_SIMULATION: c_int = 1;
+/// Tags our heap objects so that a foreign or stale pointer is refused.
+const INSTANCE_TAG: u64 = 0x5441_494c_424f_4f4d; // "TAILBOOM"
+const STATE_TAG: u64 = 0x5441_494c_5354_4154; // "TAILSTAT"
+
+/// What an fmi2Component points to.
+struct Component {
+    tag: u64,
+    instance: Instance,
+}
+
+/// What an fmi2FMUstate points to.
+struct FmuState {
+    tag: u64,
+    snapshot: Snapshot,
+}
+
+/// A C string for the logger: interior NULs become '?'.
+fn c_text(s: &str) -> CString {
+    CString::new(s.replace('\0', "?")).expect("NULs replaced")
+}
+
+/// Runs `body` on the instance behind `c` if `call` is legal now.
+fn guarded(c: fmi2Component, call: Call, body: impl FnOnce(&mut Instance) -> Outcome) -> fmi2Status {
+    if c.is_null() {
+        return ERROR;
+    }
+    // SAFETY: a non-null component is one we returned from fmi2Instantiate
+    // (the FMI contract); the tag check refuses most stale or foreign pointers.
+    let component = unsafe { &mut *(c as *mut Component) };
+    if component.tag != INSTANCE_TAG {
+        return ERROR;
+    }
+    let inst = &mut component.instance;
+    let phase = inst.phase();
+    if !call.allowed().contains(&phase) {
+        inst.log(Status::Error, &format!("{} is not allowed in {}", call.name(), phase.name()));
+        return ERROR;
+    }
+    match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
+        Ok(Ok(())) => OK,
+        Ok(Err(refusal)) => {
+            inst.log(refusal.status, &format!("{}: {}", call.name(), refusal.message));
+            refusal.status as fmi2Status
+        }
+        Err(panic) => {
+            let what = panic.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| panic.downcast_ref::<String>().cloned());
+            inst.poison();
+            inst.log(Status::Fatal, &format!("{}: internal failure ({}); instance unusable", call.name(), what.unwrap_or_default()));
+            FATAL
+        }
+    }
+}
+
+/// `n` elements at `p`, or a refusal naming `what` when `p` is NULL with n > 0.
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Outcome<&'a [T]> {
+    if n == 0 {
+        Ok(&[])
+    } else if p.is_null() {
+        refuse(format!("{what} is NULL with {n} elements"))
+    } else {
+        // SAFETY: the caller guarantees `n` readable elements at non-null `p`.
+        Ok(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Outcome<&'a mut [T]> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if p.is_null() {
+        refuse(format!("{what} is NULL with {n} elements"))
+    } else {
+        // SAFETY: the caller guarantees `n` writable elements at non-null `p`.
+        Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    fmu_guid: fmi2String,
+    _resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    catch_unwind(|| {
+        // SAFETY: NULL is checked; otherwise FMI guarantees a valid struct.
+        let functions = unsafe { functions.as_ref() }?;
+        let logger = functions.logger?;
+        let env = functions.componentEnvironment;
+        let name = if instance_name.is_null() {
+            None
+        } else {
+            // SAFETY: FMI strings are NUL-terminated.
+            Some(unsafe { CStr::from_ptr(instance_name) }.to_string_lossy().into_owned())
+        };
+        let c_name = c_text(name.as_deref().unwrap_or(""));
+        let sink = Box::new(move |status: Status, category: &str, message: &str| {
+            let (category, message) = (c_text(category), c_text(message));
+            // SAFETY: the master's logger; the message travels as a "%s" argument.
+            unsafe { logger(env, c_name.as_ptr(), status as fmi2Status, category.as_ptr(), c"%s".as_ptr(), message.as_ptr()) };
+        });
+        let inst = Instance::new(name.clone().unwrap_or_default(), sink, logging_on != 0);
+        let problem = if name.is_none() {
+            Some("instanceName is NULL".to_string())
+        } else if fmu_type != CO_SIMULATION {
+            Some(format!("fmuType {fmu_type}: TailBoom is a Co-Simulation FMU only (fmi2CoSimulation = 1)"))
+        } else if fmu_guid.is_null() {
+            Some("fmuGUID is NULL".to_string())
+        } else {
+            // SAFETY: NUL-terminated, checked non-null.
+            let given = unsafe { CStr::from_ptr(fmu_guid) }.to_string_lossy();
+            (given != guid()).then(|| format!("fmuGUID {given} does not match this FMU's {}", guid()))
+        };
+        if let Some(problem) = problem {
+            inst.log(Status::Error, &format!("fmi2Instantiate: {problem}"));
+            return None;
+        }
+        inst.log(Status::Ok, &format!("fmi2Instantiate: instance \"{}\" created", inst.name));
+        Some(Box::into_raw(Box::new(Component { tag: INSTANCE_TAG, instance: inst })) as fmi2Component)
+    })
+    .ok()
+    .flatten()
+    .unwrap_or(std::ptr::null_mut())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    let status = guarded(c, Call::FreeInstance, |_| Ok(()));
+    if status == OK {
+        // SAFETY: `guarded` verified this is a live Component of ours.
+        let mut component = unsafe { Box::from_raw(c as *mut Component) };
+        component.tag = 0; // a second free is refused by the tag check
+        drop(component);
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
+    guarded(c, Call::SetDebugLogging, |inst| {
+        // SAFETY: FMI passes `n` category strings.
+        let list = unsafe { slice(categories, n, "categories") }?;
+        let mut names = Vec::with_capacity(n);
+        for &p in list {
+            if p.is_null() {
+                return refuse("a category is NULL");
+            }
+            // SAFETY: NUL-terminated, checked non-null.
+            names.push(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned());
+        }
+        inst.set_debug_logging(on != 0, &names.iter().map(String::as_str).collect::<Vec<_>>())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> fmi2Status {
+    guarded(c, Call::SetupExperiment, |inst| inst.setup_experiment(start, (stop_defined != 0).then_some(stop)))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    guarded(c, Call::EnterInitializationMode, Instance::enter_initialization_mode)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    guarded(c, Call::ExitInitializationMode, Instance::exit_initialization_mode)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    guarded(c, Call::Terminate, Instance::terminate)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    guarded(c, Call::Reset, |inst| Ok(inst.reset()))
+}
+
+/// Shared body of fmi2GetReal/Integer/Boolean.
+unsafe fn get<T>(c: fmi2Component, call: Call, kind: Kind, vr: *const u32, n: usize, out: *mut T, put: fn(Value) -> T) -> fmi2Status {
+    guarded(c, call, |inst| {
+        // SAFETY: FMI passes `n` value references and `n` writable values.
+        let (vrs, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(out, n, "value")?) };
+        inst.get(vrs, kind, |i, v| out[i] = put(v))
+    })
+}
+
+/// Shared body of fmi2SetReal/Integer/Boolean.
+unsafe fn set<T: Copy>(c: fmi2Component, call: Call, vr: *const u32, n: usize, values: *const T, take: fn(T) -> Value) -> fmi2Status {
+    guarded(c, call, |inst| {
+        // SAFETY: FMI passes `n` value references and `n` values.
+        let (vrs, values) = unsafe { (slice(vr, n, "vr")?, slice(values, n, "value")?) };
+        if n == 1 {
+            return inst.set(vrs, &[take(values[0])]); // the hot path: no allocation
+        }
+        inst.set(vrs, &values.iter().map(|v| take(*v)).collect::<Vec<_>>())
+    })
+}
+
+fn real_of(v: Value) -> f64 {
+    v.as_f64()
+}
+
+fn integer_of(v: Value) -> c_int {
+    match v {
+        Value::Integer(i) => i,
+        other => other.as_f64() as c_int,
+    }
+}
+
+fn boolean_of(v: Value) -> c_int {
+    c_int::from(matches!(v, Value::Boolean(true)))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const u32, n: usize, value: *mut fmi2Real) -> fmi2Status {
+    unsafe { get(c, Call::GetReal, Kind::Real, vr, n, value, real_of) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const u32, n: usize, value: *mut fmi2Integer) -> fmi2Status {
+    unsafe { get(c, Call::GetInteger, Kind::Integer, vr, n, value, integer_of) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const u32, n: usize, value: *mut fmi2Boolean) -> fmi2Status {
+    unsafe { get(c, Call::GetBoolean, Kind::Boolean, vr, n, value, boolean_of) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const u32, n: usize, _value: *mut fmi2String) -> fmi2Status {
+    guarded(c, Call::GetString, |_| no_strings(vr, n))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const u32, n: usize, value: *const fmi2Real) -> fmi2Status {
+    unsafe { set(c, Call::SetReal, vr, n, value, Value::Real) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const u32, n: usize, value: *const fmi2Integer) -> fmi2Status {
+    unsafe { set(c, Call::SetInteger, vr, n, value, Value::Integer) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const u32, n: usize, value: *const fmi2Boolean) -> fmi2Status {
+    unsafe { set(c, Call::SetBoolean, vr, n, value, |b| Value::Boolean(b != 0)) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const u32, n: usize, _value: *const fmi2String) -> fmi2Status {
+    guarded(c, Call::SetString, |_| no_strings(vr, n))
+}
+
+fn no_strings(vr: *const u32, n: usize) -> Outcome {
+    // SAFETY: FMI passes `n` value references.
+    match unsafe { slice(vr, n, "vr") }?.first() {
+        None => Ok(()),
+        Some(vr) => refuse(format!("value reference {vr}: TailBoom has no String variables")),
+    }
+}
+
+/// The FmuState behind `state`, if it is one of ours.
+unsafe fn fmu_state<'a>(state: fmi2FMUstate) -> Outcome<&'a mut FmuState> {
+    // SAFETY: a non-null state is one we returned (FMI contract); the tag check refuses others.
+    match unsafe { (state as *mut FmuState).as_mut() } {
+        Some(s) if s.tag == STATE_TAG => Ok(s),
+        Some(_) => refuse("FMU state pointer is not a TailBoom state"),
+        None => refuse("FMU state is NULL"),
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    guarded(c, Call::GetFmuState, |inst| {
+        if state.is_null() {
+            return refuse("FMUstate argument is NULL");
+        }
+        // SAFETY: checked non-null; the master owns the slot.
+        let slot = unsafe { &mut *state };
+        if slot.is_null() {
+            *slot = Box::into_raw(Box::new(FmuState { tag: STATE_TAG, snapshot: inst.snapshot() })) as fmi2FMUstate;
+        } else {
+            unsafe { fmu_state(*slot) }?.snapshot = inst.snapshot();
+        }
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    guarded(c, Call::SetFmuState, |inst| inst.restore(&unsafe { fmu_state(state) }?.snapshot))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    guarded(c, Call::FreeFmuState, |_| {
+        // SAFETY: NULL is checked; the master owns the slot.
+        let Some(slot) = (unsafe { state.as_mut() }) else { return Ok(()) };
+        if slot.is_null() {
+            return Ok(());
+        }
+        unsafe { fmu_state(*slot) }?.tag = 0;
+        // SAFETY: verified to be a live FmuState we allocated.
+        drop(unsafe { Box::from_raw(*slot as *mut FmuState) });
+        *slot = std::ptr::null_mut();
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    guarded(c, Call::SerializedFmuStateSize, |_| {
+        let bytes = unsafe { fmu_state(state) }?.snapshot.to_bytes(model_hash());
+        // SAFETY: NULL is checked.
+        match unsafe { size.as_mut() } {
+            Some(s) => Ok(*s = bytes.len()),
+            None => refuse("size is NULL"),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> fmi2Status {
+    guarded(c, Call::SerializeFmuState, |_| {
+        let bytes = unsafe { fmu_state(state) }?.snapshot.to_bytes(model_hash());
+        if size < bytes.len() {
+            return refuse(format!("buffer of {size} bytes is too small for the {}-byte state", bytes.len()));
+        }
+        // SAFETY: the master provides `size` writable bytes.
+        let out = unsafe { slice_mut(out as *mut u8, size, "serializedState") }?;
+        out[..bytes.len()].copy_from_slice(&bytes);
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+    guarded(c, Call::DeserializeFmuState, |_| {
+        // SAFETY: the master provides `size` readable bytes.
+        let bytes = unsafe { slice(bytes as *const u8, size, "serializedState") }?;
+        if state.is_null() {
+            return refuse("FMUstate argument is NULL");
+        }
+        let snapshot = Snapshot::from_bytes(bytes, model_hash()).or_else(|e| refuse(e))?;
+        // SAFETY: checked non-null; the master owns the slot.
+        let slot = unsafe { &mut *state };
+        match unsafe { fmu_state(*slot) } {
+            Ok(existing) => existing.snapshot = snapshot,
+            Err(_) => *slot = Box::into_raw(Box::new(FmuState { tag: STATE_TAG, snapshot })) as fmi2FMUstate,
+        }
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    unknowns: *const u32,
+    n_unknown: usize,
+    knowns: *const u32,
+    n_known: usize,
+    seed: *const fmi2Real,
+    out: *mut fmi2Real,
+) -> fmi2Status {
+    guarded(c, Call::GetDirectionalDerivative, |inst| {
+        // SAFETY: FMI passes arrays of the given lengths.
+        let (u, k, s, o) = unsafe {
+            (slice(unknowns, n_unknown, "vUnknown_ref")?, slice(knowns, n_known, "vKnown_ref")?, slice(seed, n_known, "dvKnown")?, slice_mut(out, n_unknown, "dvUnknown")?)
+        };
+        inst.directional_derivative(u, k, s, o)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, vr: *const u32, n: usize, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status {
+    guarded(c, Call::SetRealInputDerivatives, |inst| {
+        // SAFETY: FMI passes arrays of length `n`.
+        let (vrs, orders, values) = unsafe { (slice(vr, n, "vr")?, slice(order, n, "order")?, slice(value, n, "value")?) };
+        inst.set_input_rates(vrs, orders, values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const u32, _n: usize, _order: *const fmi2Integer, _value: *mut fmi2Real) -> fmi2Status {
+    guarded(c, Call::GetRealOutputDerivatives, |_| refuse("not supported: maxOutputDerivativeOrder is 0"))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, time: fmi2Real, h: fmi2Real, _no_prior: fmi2Boolean) -> fmi2Status {
+    guarded(c, Call::DoStep, |inst| inst.do_step(time, h))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    guarded(c, Call::CancelStep, |_| Ok(()))
+}
+
+/// fmi2StatusKind values.
+const DO_STEP_STATUS: c_int = 0;
+const LAST_SUCCESSFUL_TIME: c_int = 2;
+const TERMINATED: c_int = 3;
+
+/// Status queries: steps complete synchronously, so there is never a
+/// pending step; what can be answered is answered.
+fn status_query<T>(c: fmi2Component, kind: c_int, out: *mut T, answer: impl FnOnce(&mut Instance, c_int) -> Option<T>) -> fmi2Status {
+    guarded(c, Call::GetStatus, |inst| {
+        // SAFETY: NULL is checked.
+        let Some(out) = (unsafe { out.as_mut() }) else { return refuse("value is NULL") };
+        match answer(inst, kind) {
+            Some(v) => Ok(*out = v),
+            None => refuse(format!("status kind {kind} is not available: TailBoom never returns fmi2Pending")),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, kind: c_int, value: *mut fmi2Status) -> fmi2Status {
+    status_query(c, kind, value, |_, k| (k == DO_STEP_STATUS).then_some(OK))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: c_int, value: *mut fmi2Real) -> fmi2Status {
+    status_query(c, kind, value, |inst, k| (k == LAST_SUCCESSFUL_TIME).then(|| inst.time()))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, kind: c_int, value: *mut fmi2Integer) -> fmi2Status {
+    status_query(c, kind, value, |_, _| None)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: c_int, value: *mut fmi2Boolean) -> fmi2Status {
+    status_query(c, kind, value, |inst, k| (k == TERMINATED).then_some(c_int::from(inst.phase() == Phase::Terminated)))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, kind: c_int, value: *mut fmi2String) -> fmi2Status {
+    status_query(c, kind, value, |_, _| None)
+}

@@ -1,0 +1,67 @@
+//! The FMI 2.0 Co-Simulation state machine as one table: which function may
+//! be called in which phase.
+
+use super::instance::Phase::{self, *};
+
+/// The FMI functions that act on an instance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Call {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    FreeInstance,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFmuState,
+    SetFmuState,
+    FreeFmuState,
+    SerializedFmuStateSize,
+    SerializeFmuState,
+    DeserializeFmuState,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+}
+
+const ANY_BUT_FATAL: &[Phase] = &[Instantiated, Initialization, StepComplete, Terminated];
+const READABLE: &[Phase] = &[Initialization, StepComplete, Terminated];
+const WRITABLE: &[Phase] = &[Instantiated, Initialization, StepComplete];
+
+impl Call {
+    /// The phases in which the call is legal (FMI 2.0, section 4.2.4).
+    pub fn allowed(self) -> &'static [Phase] {
+        use Call::*;
+        match self {
+            SetDebugLogging | Reset => ANY_BUT_FATAL,
+            FreeInstance => &[Instantiated, Initialization, StepComplete, Terminated, Fatal],
+            SetupExperiment | EnterInitializationMode => &[Instantiated],
+            ExitInitializationMode => &[Initialization],
+            Terminate | DoStep => &[StepComplete],
+            GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => READABLE,
+            SetReal | SetInteger | SetBoolean | SetString | SetRealInputDerivatives => WRITABLE,
+            GetFmuState | SetFmuState | FreeFmuState | SerializedFmuStateSize | SerializeFmuState
+            | DeserializeFmuState => ANY_BUT_FATAL,
+            GetRealOutputDerivatives | GetStatus => &[StepComplete, Terminated],
+            // steps never stay in progress: there is nothing to cancel
+            CancelStep => &[],
+        }
+    }
+
+    /// The C function's name, for log messages.
+    pub fn name(self) -> String {
+        let debug = format!("{self:?}").replace("FmuState", "FMUstate").replace("Deserialize", "DeSerialize");
+        format!("fmi2{debug}")
+    }
+}

@@ -1,0 +1,484 @@
+//! The model instance: FMI 2.0 Co-Simulation semantics in safe Rust. It
+//! holds the variable values, runs the state machine's transitions and
+//! delegates the physics to [`Simulation`]. The C ABI only guards and translates.
+
+use super::snapshot::Snapshot;
+use super::variables::{by_vr, table, Derived, Input, Kind, Output, Role, Value, Variable};
+use crate::boom::{BoomConfig, MAX_MODES};
+use crate::load::Loads;
+use crate::simulation::Simulation;
+
+/// FMI status codes (fmi2Status).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+}
+
+/// A refused call: the status to return and the message to log.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refusal {
+    pub status: Status,
+    pub message: String,
+}
+
+pub type Outcome<T = ()> = Result<T, Refusal>;
+
+/// An [`Status::Error`] refusal.
+pub fn refuse<T>(message: impl Into<String>) -> Outcome<T> {
+    Err(Refusal { status: Status::Error, message: message.into() })
+}
+
+/// The phases of the FMI 2.0 Co-Simulation state machine that this FMU can be
+/// in. Steps complete synchronously and a refused call changes nothing, so
+/// stepInProgress, stepFailed, stepCanceled and error never arise.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    Instantiated,
+    Initialization,
+    StepComplete,
+    Terminated,
+    Fatal,
+}
+
+impl Phase {
+    pub fn name(self) -> &'static str {
+        match self {
+            Phase::Instantiated => "instantiated",
+            Phase::Initialization => "initialization mode",
+            Phase::StepComplete => "step mode",
+            Phase::Terminated => "terminated",
+            Phase::Fatal => "fatal error",
+        }
+    }
+
+    pub(super) fn code(self) -> u8 {
+        self as u8
+    }
+
+    pub(super) fn from_code(code: u8) -> Option<Phase> {
+        [Phase::Instantiated, Phase::Initialization, Phase::StepComplete, Phase::Terminated].get(code as usize).copied()
+    }
+}
+
+/// Log categories, as declared in modelDescription.xml.
+pub const CATEGORIES: [(&str, &str); 4] = [
+    ("logEvents", "Mode changes, parameter summaries and other events"),
+    ("logStatusWarning", "Warnings"),
+    ("logStatusError", "Rejected calls and arguments: the variable and value"),
+    ("logStatusFatal", "Internal failures; the instance is unusable"),
+];
+
+/// Where the instance's messages go: (status, category, message).
+pub type LogSink = Box<dyn Fn(Status, &str, &str)>;
+
+pub struct Instance {
+    pub name: String,
+    phase: Phase,
+    log: LogSink,
+    logging_on: bool,
+    enabled: [bool; CATEGORIES.len()],
+    /// Values of parameters and inputs, by value reference (None elsewhere).
+    values: Vec<Option<Value>>,
+    loads: Loads,
+    rates: Loads,
+    start_time: f64,
+    /// The boom; rebuilt when parameters change before step mode.
+    sim: Option<Simulation>,
+}
+
+impl Instance {
+    pub fn new(name: String, log: LogSink, logging_on: bool) -> Instance {
+        let mut inst = Instance {
+            name,
+            phase: Phase::Instantiated,
+            log,
+            logging_on,
+            enabled: [true; CATEGORIES.len()],
+            values: Vec::new(),
+            loads: Loads::default(),
+            rates: Loads::default(),
+            start_time: 0.0,
+            sim: None,
+        };
+        inst.reset();
+        inst
+    }
+
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// The instance's time: the simulation's, or the start time before it exists.
+    pub fn time(&self) -> f64 {
+        self.sim.as_ref().map_or(self.start_time, Simulation::time)
+    }
+
+    /// Marks the instance unusable after an internal failure.
+    pub fn poison(&mut self) {
+        self.phase = Phase::Fatal;
+    }
+
+    /// Logs `message` when its category is on (errors and fatals always).
+    pub fn log(&self, status: Status, message: &str) {
+        let index = match status {
+            Status::Ok | Status::Discard => 0,
+            Status::Warning => 1,
+            Status::Error => 2,
+            Status::Fatal => 3,
+        };
+        if status >= Status::Error || (self.logging_on && self.enabled[index]) {
+            (self.log)(status, CATEGORIES[index].0, message);
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Outcome {
+        let mut enabled = [categories.is_empty(); CATEGORIES.len()];
+        for name in categories {
+            match CATEGORIES.iter().position(|(c, _)| c == name) {
+                Some(i) => enabled[i] = true,
+                None => return refuse(format!("unknown log category \"{name}\"")),
+            }
+        }
+        self.logging_on = on;
+        self.enabled = enabled;
+        Ok(())
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Outcome {
+        if !start.is_finite() || stop.is_some_and(|s| !(s >= start)) {
+            return refuse(format!("invalid experiment: start time {start}, stop time {stop:?}"));
+        }
+        self.start_time = start;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Outcome {
+        self.phase = Phase::Initialization;
+        Ok(())
+    }
+
+    /// Validates every parameter at once; on error nothing changes and the
+    /// instance stays in initialization mode for the master to correct it.
+    pub fn exit_initialization_mode(&mut self) -> Outcome {
+        self.simulation()?;
+        self.phase = Phase::StepComplete;
+        let sim = self.sim.as_ref().expect("built by simulation()");
+        let f: Vec<String> = sim.boom().frequencies().iter().map(|f| format!("{f:.3}")).collect();
+        let sec = &sim.boom().section;
+        self.log(
+            Status::Ok,
+            &format!(
+                "initialized at t = {} s: D = {:.4} m, m_L = {:.3} kg/m, EI = {:.4e} N.m2, modes at [{}] Hz",
+                self.start_time,
+                sec.diameter,
+                sec.mass_per_length,
+                sec.rigidity,
+                f.join(", ")
+            ),
+        );
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Outcome {
+        self.phase = Phase::Terminated;
+        Ok(())
+    }
+
+    /// Back to the freshly instantiated state with start values.
+    pub fn reset(&mut self) {
+        self.values = table().iter().map(|v| if v.start.is_some() { v.start } else { None }).collect();
+        self.loads = Loads::default();
+        self.rates = Loads::default();
+        self.start_time = 0.0;
+        self.sim = None;
+        self.phase = Phase::Instantiated;
+    }
+
+    /// The simulation, built from the current parameters when needed.
+    fn simulation(&mut self) -> Outcome<&mut Simulation> {
+        if self.sim.is_none() {
+            self.sim = Some(build(&self.values, self.start_time, &self.loads)?);
+        }
+        Ok(self.sim.as_mut().expect("just built"))
+    }
+
+    fn variable(vr: u32, kind: Kind) -> Outcome<&'static Variable> {
+        match by_vr(vr) {
+            Some(v) if v.kind == kind => Ok(v),
+            Some(v) => refuse(format!("value reference {vr} is {} ({:?}), not a {kind:?}", v.name, v.kind)),
+            None => refuse(format!("unknown value reference {vr}")),
+        }
+    }
+
+    /// Reads variables of one kind, handing each to `put(index, value)`.
+    pub fn get(&mut self, vrs: &[u32], kind: Kind, mut put: impl FnMut(usize, Value)) -> Outcome {
+        for (i, vr) in vrs.iter().enumerate() {
+            let var = Self::variable(*vr, kind)?;
+            let value = match var.role {
+                Role::Parameter { .. } | Role::Input(_) => self.values[var.vr as usize].expect("stored"),
+                Role::Output(o) => Value::Real(self.output(o)?),
+                Role::Calculated(d) => Value::Real(self.derived(d)?),
+            };
+            put(i, value);
+        }
+        Ok(())
+    }
+
+    /// Sets variables of one kind: all are checked before any is applied,
+    /// and a refused retuning rolls every value of the call back.
+    pub fn set(&mut self, vrs: &[u32], values: &[Value]) -> Outcome {
+        let mut retune = false;
+        for (vr, value) in vrs.iter().zip(values) {
+            let var = Self::variable(*vr, value.kind())?;
+            retune |= self.check_settable(var, *value)?;
+        }
+        let before = retune.then(|| (vrs.iter().map(|vr| self.values[*vr as usize]).collect::<Vec<_>>(), self.loads));
+        let mut strips_changed = false;
+        for (vr, value) in vrs.iter().zip(values) {
+            self.values[*vr as usize] = Some(*value);
+            match by_vr(*vr).expect("checked").role {
+                Role::Input(input) => strips_changed |= set_load(&mut self.loads, input, value.as_f64()),
+                _ if self.phase != Phase::StepComplete => self.sim = None,
+                _ => {}
+            }
+        }
+        if let Some((values, loads)) = before {
+            if let Err(refusal) = self.retune() {
+                vrs.iter().zip(values).for_each(|(vr, v)| self.values[*vr as usize] = v);
+                self.loads = loads;
+                return Err(refusal);
+            }
+        }
+        if let Some(sim) = self.sim.as_mut() {
+            if strips_changed {
+                sim.set_loads(&self.loads);
+            } else {
+                sim.set_point_loads(self.loads.total, self.loads.tip);
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether `var` may take `value` now; true when it is a tunable
+    /// parameter changed in step mode.
+    fn check_settable(&self, var: &Variable, value: Value) -> Outcome<bool> {
+        let name = &var.name;
+        if let Value::Real(x) = value {
+            if !x.is_finite() {
+                return refuse(format!("{name} = {x} rejected: values must be finite"));
+            }
+        }
+        match var.role {
+            Role::Output(_) | Role::Calculated(_) => refuse(format!("{name} is a {} and cannot be set", var.causality())),
+            Role::Input(_) => Ok(false),
+            Role::Parameter { tunable, .. } => match self.phase {
+                Phase::StepComplete if tunable => Ok(true),
+                Phase::StepComplete => {
+                    refuse(format!("{name} is a fixed parameter: set it before fmi2ExitInitializationMode"))
+                }
+                _ => Ok(false),
+            },
+        }
+    }
+
+    /// Applies tunable parameters in step mode, keeping the boom's motion.
+    fn retune(&mut self) -> Outcome {
+        let config = config(&self.values)?;
+        let sim = self.sim.as_mut().expect("step mode has a simulation");
+        sim.reconfigure(config).map_err(param_refusal)
+    }
+
+    /// fmi2SetRealInputDerivatives: order 1 only; the rates hold for the next step.
+    pub fn set_input_rates(&mut self, vrs: &[u32], orders: &[i32], rates: &[f64]) -> Outcome {
+        for ((vr, order), rate) in vrs.iter().zip(orders).zip(rates) {
+            let var = Self::variable(*vr, Kind::Real)?;
+            if !matches!(var.role, Role::Input(_)) {
+                return refuse(format!("{} is not an input: no input derivative", var.name));
+            }
+            if *order != 1 {
+                return refuse(format!("derivative order {order} of {} unsupported: maxInputDerivativeOrder is 1", var.name));
+            }
+            if !rate.is_finite() {
+                return refuse(format!("derivative of {} = {rate} rejected: values must be finite", var.name));
+            }
+        }
+        for (vr, rate) in vrs.iter().zip(rates) {
+            if let Some(Role::Input(input)) = by_vr(*vr).map(|v| v.role) {
+                set_load(&mut self.rates, input, *rate);
+            }
+        }
+        let rates = self.rates;
+        self.simulation()?.set_load_rates(&rates);
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, time: f64, h: f64) -> Outcome {
+        let sim = self.sim.as_mut().expect("step mode has a simulation");
+        let now = sim.time();
+        if !(h > 0.0) || !h.is_finite() {
+            return refuse(format!("communication step size {h} rejected: must be finite and > 0"));
+        }
+        if !time.is_finite() || (time - now).abs() > 1e-9 * now.abs().max(1.0) {
+            return refuse(format!("communication point {time} s is not the FMU's time {now} s"));
+        }
+        sim.set_time(time);
+        sim.step(h);
+        if self.rates != Loads::default() {
+            // The rates were for this step: inputs now hold their end values.
+            self.loads = sim.state().loads;
+            self.rates = Loads::default();
+            sim.set_load_rates(&self.rates);
+            self.store_loads();
+        }
+        Ok(())
+    }
+
+    /// Copies the held loads back into the input values.
+    fn store_loads(&mut self) {
+        for var in table() {
+            if let Role::Input(input) = var.role {
+                self.values[var.vr as usize] = Some(Value::Real(load_of(&self.loads, input)));
+            }
+        }
+    }
+
+    fn output(&mut self, output: Output) -> Outcome<f64> {
+        let sim = self.simulation()?;
+        Ok(match output {
+            Output::TipDeflection => sim.tip_deflection(),
+            Output::TipVelocity => sim.tip_velocity(),
+            Output::TipAcceleration => sim.tip_acceleration(),
+            Output::RootMoment => sim.root_loads().moment,
+            Output::RootShear => sim.root_loads().shear,
+            Output::RootStrain => sim.root_loads().strain,
+            Output::RelativeDeflection => sim.tip_deflection() / sim.boom().section.length,
+            Output::Modal(n) => sim.state().q.get(n).copied().unwrap_or(0.0),
+            Output::StripDeflection(i) => sim.strip_deflection(i),
+        })
+    }
+
+    fn derived(&mut self, derived: Derived) -> Outcome<f64> {
+        let boom = self.simulation()?.boom();
+        let sec = &boom.section;
+        Ok(match derived {
+            Derived::Diameter => sec.diameter,
+            Derived::MassPerLength => sec.mass_per_length,
+            Derived::Inertia => sec.inertia,
+            Derived::Rigidity => sec.rigidity,
+            Derived::TimeScale => sec.t0,
+            Derived::BladeFrequency => boom.n_omega_bar(),
+            Derived::Frequency(n) => {
+                let a = crate::modes::root(n + 1, boom.config.roots);
+                a * a / sec.t0 / std::f64::consts::TAU
+            }
+        })
+    }
+
+    /// ∂(unknowns)/∂(knowns) · seed: exact, as the outputs are linear in the inputs.
+    pub fn directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> Outcome {
+        let mut delta = Loads::default();
+        for (vr, s) in knowns.iter().zip(seed) {
+            match Self::variable(*vr, Kind::Real)?.role {
+                Role::Input(input) => {
+                    let now = load_of(&delta, input);
+                    set_load(&mut delta, input, now + s);
+                }
+                _ => return refuse(format!("{} is not an input: only inputs are knowns here", by_vr(*vr).expect("known").name)),
+            }
+        }
+        let sim = self.simulation()?;
+        let (tip, root) = sim.feedthrough(&delta);
+        for (vr, slot) in unknowns.iter().zip(out.iter_mut()) {
+            *slot = match Self::variable(*vr, Kind::Real)?.role {
+                Role::Output(Output::TipAcceleration) => tip,
+                Role::Output(Output::RootMoment) => root.moment,
+                Role::Output(Output::RootShear) => root.shear,
+                Role::Output(Output::RootStrain) => root.strain,
+                Role::Output(_) => 0.0,
+                _ => return refuse(format!("{} is not an output", by_vr(*vr).expect("unknown").name)),
+            };
+        }
+        Ok(())
+    }
+
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            phase: self.phase,
+            start_time: self.start_time,
+            values: self.values.clone(),
+            loads: self.loads,
+            rates: self.rates,
+            boom: self.sim.as_ref().map(|s| s.state().clone()),
+        }
+    }
+
+    /// Restores a snapshot; a snapshot that does not fit changes nothing.
+    pub fn restore(&mut self, snap: &Snapshot) -> Outcome {
+        let sim = match &snap.boom {
+            Some(state) => {
+                let mut sim = build(&snap.values, snap.start_time, &snap.loads)?;
+                sim.set_state(state.clone()).map_err(param_refusal)?;
+                Some(sim)
+            }
+            None => None,
+        };
+        self.values = snap.values.clone();
+        self.sim = sim;
+        self.loads = snap.loads;
+        self.rates = snap.rates;
+        self.start_time = snap.start_time;
+        self.phase = snap.phase;
+        Ok(())
+    }
+}
+
+fn param_refusal(e: crate::error::ParamError) -> Refusal {
+    Refusal { status: Status::Error, message: e.to_string() }
+}
+
+/// The boom configuration the parameter values describe.
+fn config(values: &[Option<Value>]) -> Outcome<BoomConfig> {
+    let mut config = BoomConfig::default();
+    for var in table() {
+        if let (Role::Parameter { apply, .. }, Some(value)) = (var.role, values[var.vr as usize]) {
+            apply(&mut config, value).map_err(param_refusal)?;
+        }
+    }
+    Ok(config)
+}
+
+/// A boom at rest at `start` under `loads`, from the parameter values.
+fn build(values: &[Option<Value>], start: f64, loads: &Loads) -> Outcome<Simulation> {
+    let mut sim = Simulation::new(config(values)?).map_err(param_refusal)?;
+    sim.set_time(start);
+    sim.set_loads(loads);
+    Ok(sim)
+}
+
+/// Sets one load input; true when it was a strip load.
+fn set_load(loads: &mut Loads, input: Input, value: f64) -> bool {
+    match input {
+        Input::Total => loads.total = value,
+        Input::Tip => loads.tip = value,
+        Input::Strip(i) => {
+            loads.strips[i] = value;
+            return true;
+        }
+    }
+    false
+}
+
+fn load_of(loads: &Loads, input: Input) -> f64 {
+    match input {
+        Input::Total => loads.total,
+        Input::Tip => loads.tip,
+        Input::Strip(i) => loads.strips[i],
+    }
+}
+
+const _: () = assert!(MAX_MODES == 10, "the variable table declares q[1..10] and f[1..10]");

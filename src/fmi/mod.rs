@@ -1,0 +1,9 @@
+//! The FMI 2.0 Co-Simulation wrapper: the variable table, modelDescription.xml,
+//! the model instance with its state machine, FMU states, and the C ABI.
+
+pub mod abi;
+pub mod calls;
+pub mod instance;
+pub mod snapshot;
+pub mod variables;
+pub mod xml;

@@ -1,0 +1,193 @@
+//! FMU states: a plain-value snapshot of an instance, and its versioned byte
+//! form for fmi2SerializeFMUstate: magic, version, model hash, payload
+//! length, checksum, then little-endian numbers only (no pointers).
+
+use super::instance::Phase;
+use super::variables::{table, Value};
+use crate::boom::MAX_MODES;
+use crate::load::{Loads, STRIPS};
+use crate::simulation::BoomState;
+use sha2::{Digest, Sha256};
+
+const MAGIC: &[u8; 8] = b"TAILBOOM";
+const VERSION: u32 = 1;
+const HEADER: usize = 8 + 4 + 8 + 8 + 8;
+
+/// Everything an instance needs to continue from a point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Snapshot {
+    pub phase: Phase,
+    pub start_time: f64,
+    pub values: Vec<Option<Value>>,
+    pub loads: Loads,
+    pub rates: Loads,
+    pub boom: Option<BoomState>,
+}
+
+/// First 8 bytes of SHA-256 as a little-endian number.
+pub fn hash64(bytes: &[u8]) -> u64 {
+    let digest = Sha256::digest(bytes);
+    u64::from_le_bytes(digest[..8].try_into().expect("8 bytes"))
+}
+
+impl Snapshot {
+    /// The byte form, bound to the model with hash `model`.
+    pub fn to_bytes(&self, model: u64) -> Vec<u8> {
+        let mut p = Vec::new();
+        p.push(self.phase.code());
+        put(&mut p, self.start_time);
+        p.extend((self.values.len() as u32).to_le_bytes());
+        for v in &self.values {
+            let (tag, bits) = match v {
+                None => (0u8, 0u64),
+                Some(Value::Real(x)) => (1, x.to_bits()),
+                Some(Value::Integer(i)) => (2, *i as u32 as u64),
+                Some(Value::Boolean(b)) => (3, u64::from(*b)),
+            };
+            p.push(tag);
+            p.extend(bits.to_le_bytes());
+        }
+        put_loads(&mut p, &self.loads);
+        put_loads(&mut p, &self.rates);
+        p.push(u8::from(self.boom.is_some()));
+        if let Some(b) = &self.boom {
+            put(&mut p, b.time);
+            p.extend((b.q.len() as u32).to_le_bytes());
+            b.q.iter().chain(&b.q_dot).for_each(|x| put(&mut p, *x));
+            put_loads(&mut p, &b.loads);
+            put_loads(&mut p, &b.rates);
+        }
+        let mut out = Vec::with_capacity(HEADER + p.len());
+        out.extend(MAGIC);
+        out.extend(VERSION.to_le_bytes());
+        out.extend(model.to_le_bytes());
+        out.extend((p.len() as u64).to_le_bytes());
+        out.extend(hash64(&p).to_le_bytes());
+        out.extend(p);
+        out
+    }
+
+    /// Parses bytes made by [`Snapshot::to_bytes`] for the model `model`.
+    pub fn from_bytes(bytes: &[u8], model: u64) -> Result<Snapshot, String> {
+        let mut r = Reader(bytes);
+        if r.take(8)? != MAGIC {
+            return Err("not a TailBoom FMU state (bad magic)".into());
+        }
+        let version = r.u32()?;
+        if version != VERSION {
+            return Err(format!("FMU state format version {version}, this FMU reads {VERSION}"));
+        }
+        if r.u64()? != model {
+            return Err("FMU state is from another model version (GUID differs)".into());
+        }
+        let len = r.u64()?;
+        let sum = r.u64()?;
+        if len != r.0.len() as u64 {
+            return Err(format!("FMU state payload is {} bytes, header says {len}", r.0.len()));
+        }
+        if hash64(r.0) != sum {
+            return Err("FMU state checksum mismatch (corrupted bytes)".into());
+        }
+        read_payload(&mut r)
+    }
+}
+
+fn read_payload(r: &mut Reader) -> Result<Snapshot, String> {
+    let phase = Phase::from_code(r.u8()?).ok_or("FMU state has an invalid phase")?;
+    let start_time = r.finite()?;
+    let count = r.u32()? as usize;
+    if count != table().len() {
+        return Err(format!("FMU state has {count} variables, this FMU {}", table().len()));
+    }
+    let mut values = Vec::with_capacity(count);
+    for var in table() {
+        let (tag, bits) = (r.u8()?, r.u64()?);
+        let value = match tag {
+            0 => None,
+            1 => Some(Value::Real(f64::from_bits(bits))),
+            2 => Some(Value::Integer(bits as u32 as i32)),
+            3 => Some(Value::Boolean(bits != 0)),
+            _ => return Err(format!("FMU state: bad value tag {tag}")),
+        };
+        if value.map(|v| v.kind()) != var.start.map(|s| s.kind()) {
+            return Err(format!("FMU state: value of {} has the wrong type", var.name));
+        }
+        values.push(value);
+    }
+    let loads = r.loads()?;
+    let rates = r.loads()?;
+    let boom = match r.u8()? {
+        0 => None,
+        1 => Some(r.boom_state()?),
+        _ => return Err("FMU state: bad simulation flag".into()),
+    };
+    if !r.0.is_empty() {
+        return Err("FMU state: trailing bytes".into());
+    }
+    Ok(Snapshot { phase, start_time, values, loads, rates, boom })
+}
+
+fn put(out: &mut Vec<u8>, x: f64) {
+    out.extend(x.to_le_bytes());
+}
+
+fn put_loads(out: &mut Vec<u8>, l: &Loads) {
+    put(out, l.total);
+    l.strips.iter().for_each(|x| put(out, *x));
+    put(out, l.tip);
+}
+
+/// Bounds-checked little-endian reads.
+struct Reader<'a>(&'a [u8]);
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+        if self.0.len() < n {
+            return Err("FMU state is truncated".into());
+        }
+        let (head, tail) = self.0.split_at(n);
+        self.0 = tail;
+        Ok(head)
+    }
+
+    fn u8(&mut self) -> Result<u8, String> {
+        Ok(self.take(1)?[0])
+    }
+
+    fn u32(&mut self) -> Result<u32, String> {
+        Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
+    }
+
+    fn u64(&mut self) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+    }
+
+    fn finite(&mut self) -> Result<f64, String> {
+        let x = f64::from_bits(self.u64()?);
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(format!("FMU state holds a non-finite number {x}"))
+        }
+    }
+
+    fn loads(&mut self) -> Result<Loads, String> {
+        let total = self.finite()?;
+        let mut strips = [0.0; STRIPS];
+        for s in strips.iter_mut() {
+            *s = self.finite()?;
+        }
+        Ok(Loads { total, strips, tip: self.finite()? })
+    }
+
+    fn boom_state(&mut self) -> Result<BoomState, String> {
+        let time = self.finite()?;
+        let n = self.u32()? as usize;
+        if !(1..=MAX_MODES).contains(&n) {
+            return Err(format!("FMU state has {n} modes"));
+        }
+        let q = (0..n).map(|_| self.finite()).collect::<Result<Vec<_>, _>>()?;
+        let q_dot = (0..n).map(|_| self.finite()).collect::<Result<Vec<_>, _>>()?;
+        Ok(BoomState { time, q, q_dot, loads: self.loads()?, rates: self.loads()? })
+    }
+}

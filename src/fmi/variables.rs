@@ -1,0 +1,459 @@
+//! The one table of the FMU's variables. Value references, names, units,
+//! start values, causality, dependencies, the get/set dispatch and the
+//! generated modelDescription.xml all come from here.
+
+use crate::boom::{BoomConfig, MAX_MODES};
+use crate::error::ParamError;
+use crate::load::{LoadShape, STRIPS};
+use crate::modes::Roots;
+use std::sync::OnceLock;
+
+/// FMI base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+}
+
+/// A value of any [`Kind`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+impl Value {
+    pub fn kind(self) -> Kind {
+        match self {
+            Value::Real(_) => Kind::Real,
+            Value::Integer(_) => Kind::Integer,
+            Value::Boolean(_) => Kind::Boolean,
+        }
+    }
+
+    /// The value as a number, for messages and numeric parameters.
+    pub fn as_f64(self) -> f64 {
+        match self {
+            Value::Real(v) => v,
+            Value::Integer(v) => v.into(),
+            Value::Boolean(v) => f64::from(u8::from(v)),
+        }
+    }
+}
+
+/// The external load inputs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    Total,
+    Strip(usize),
+    Tip,
+}
+
+/// Quantities computed from the simulated boom.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Output {
+    TipDeflection,
+    TipVelocity,
+    TipAcceleration,
+    RootMoment,
+    RootShear,
+    RootStrain,
+    RelativeDeflection,
+    Modal(usize),
+    StripDeflection(usize),
+}
+
+impl Output {
+    /// Whether the output feeds through from the inputs within a step.
+    pub fn has_feedthrough(self) -> bool {
+        matches!(self, Output::TipAcceleration | Output::RootMoment | Output::RootShear | Output::RootStrain)
+    }
+}
+
+/// Derived beam data (calculated parameters).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Derived {
+    Diameter,
+    MassPerLength,
+    Inertia,
+    Rigidity,
+    TimeScale,
+    BladeFrequency,
+    Frequency(usize),
+}
+
+/// How a parameter value enters the [`BoomConfig`].
+pub type Apply = fn(&mut BoomConfig, Value) -> Result<(), ParamError>;
+
+/// What a variable is and where its value lives.
+#[derive(Clone, Copy)]
+pub enum Role {
+    /// A parameter; `tunable` ones may change in step mode.
+    Parameter { apply: Apply, tunable: bool },
+    Input(Input),
+    Output(Output),
+    Calculated(Derived),
+}
+
+/// Which knowns an initial unknown depends on (ModelStructure/InitialUnknowns).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Depends {
+    Nothing,
+    Diameter,
+    Inertia,
+    Mass,
+    Rigidity,
+    TimeScale,
+    BladeFrequency,
+    Frequencies,
+    /// Outputs with feedthrough at the start: every input and load parameter.
+    Loads,
+}
+
+/// One row of the table.
+#[derive(Clone)]
+pub struct Variable {
+    pub vr: u32,
+    pub name: String,
+    pub kind: Kind,
+    pub role: Role,
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    pub start: Option<Value>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: String,
+    pub depends: Depends,
+}
+
+impl Variable {
+    fn tunable(&mut self) -> &mut Self {
+        if let Role::Parameter { tunable, .. } = &mut self.role {
+            *tunable = true;
+        }
+        self
+    }
+
+    fn display(&mut self, unit: &'static str) -> &mut Self {
+        self.display_unit = Some(unit);
+        self
+    }
+
+    fn range(&mut self, min: f64, max: f64) -> &mut Self {
+        (self.min, self.max) = (Some(min), Some(max));
+        self
+    }
+
+    pub fn causality(&self) -> &'static str {
+        match self.role {
+            Role::Parameter { .. } => "parameter",
+            Role::Input(_) => "input",
+            Role::Output(_) => "output",
+            Role::Calculated(_) => "calculatedParameter",
+        }
+    }
+
+    pub fn variability(&self) -> &'static str {
+        match self.role {
+            Role::Parameter { tunable: true, .. } => "tunable",
+            Role::Parameter { .. } | Role::Calculated(_) => "fixed",
+            Role::Input(_) | Role::Output(_) => "continuous",
+        }
+    }
+
+    /// The `initial` attribute, where FMI 2.0 allows a choice.
+    pub fn initial(&self) -> Option<&'static str> {
+        match self.role {
+            Role::Parameter { .. } => Some("exact"),
+            Role::Output(_) | Role::Calculated(_) => Some("calculated"),
+            Role::Input(_) => None,
+        }
+    }
+}
+
+/// The table, built once.
+pub fn table() -> &'static [Variable] {
+    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+    TABLE.get_or_init(build)
+}
+
+/// The variable with value reference `vr`, if any.
+pub fn by_vr(vr: u32) -> Option<&'static Variable> {
+    table().get(vr as usize)
+}
+
+/// The variable named `name`, if any.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    table().iter().find(|v| v.name == name)
+}
+
+/// Rows are pushed in value-reference order: vr = index.
+struct Builder(Vec<Variable>);
+
+impl Builder {
+    fn push(&mut self, name: impl Into<String>, kind: Kind, role: Role, description: impl Into<String>) -> &mut Variable {
+        let vr = self.0.len() as u32;
+        self.0.push(Variable {
+            vr,
+            name: name.into(),
+            kind,
+            role,
+            unit: None,
+            display_unit: None,
+            start: None,
+            min: None,
+            max: None,
+            description: description.into(),
+            depends: Depends::Nothing,
+        });
+        self.0.last_mut().expect("just pushed")
+    }
+
+    fn real_parameter(&mut self, name: &str, unit: Option<&'static str>, start: f64, apply: Apply, doc: &str) -> &mut Variable {
+        let v = self.push(name, Kind::Real, Role::Parameter { apply, tunable: false }, doc);
+        v.unit = unit;
+        v.start = Some(Value::Real(start));
+        v
+    }
+
+    fn parameter(&mut self, name: &str, start: Value, apply: Apply, doc: &str) -> &mut Variable {
+        let v = self.push(name, start.kind(), Role::Parameter { apply, tunable: false }, doc);
+        v.start = Some(start);
+        v
+    }
+
+    fn output(&mut self, name: impl Into<String>, unit: &'static str, display: Option<&'static str>, out: Output, doc: impl Into<String>) {
+        let depends = if out.has_feedthrough() { Depends::Loads } else { Depends::Nothing };
+        let v = self.push(name, Kind::Real, Role::Output(out), doc);
+        v.unit = Some(unit);
+        v.display_unit = display;
+        v.depends = depends;
+    }
+
+    fn calculated(&mut self, name: impl Into<String>, unit: Option<&'static str>, d: Derived, depends: Depends, doc: impl Into<String>) {
+        let v = self.push(name, Kind::Real, Role::Calculated(d), doc);
+        v.unit = unit;
+        v.depends = depends;
+    }
+}
+
+fn real(v: Value) -> f64 {
+    match v {
+        Value::Real(x) => x,
+        other => other.as_f64(),
+    }
+}
+
+fn integer(v: Value) -> i32 {
+    match v {
+        Value::Integer(x) => x,
+        other => other.as_f64() as i32,
+    }
+}
+
+fn boolean(v: Value) -> bool {
+    matches!(v, Value::Boolean(true))
+}
+
+/// An integer parameter that must lie in `range`.
+fn checked(name: &'static str, v: Value, range: std::ops::RangeInclusive<i32>) -> Result<u32, ParamError> {
+    let n = integer(v);
+    let why = format!("must be an integer in {}…{}", range.start(), range.end());
+    ParamError::require(name, n.into(), range.contains(&n), &why)?;
+    Ok(n as u32)
+}
+
+fn build() -> Vec<Variable> {
+    let mut b = Builder(Vec::new());
+    geometry_parameters(&mut b);
+    model_parameters(&mut b);
+    rotor_parameters(&mut b);
+    inputs(&mut b);
+    outputs(&mut b);
+    calculated(&mut b);
+    b.0
+}
+
+fn geometry_parameters(b: &mut Builder) {
+    let m = Some("m");
+    b.real_parameter("L", m, 4.0, |c, v| Ok(c.geometry.length = real(v)), "Boom length (Table 2)");
+    b.real_parameter("D1", m, 0.546, |c, v| Ok(c.geometry.d_root = real(v)), "Boom diameter at the fuselage (clamped) end")
+        .display("mm");
+    b.real_parameter("D2", m, 0.346, |c, v| Ok(c.geometry.d_tip = real(v)), "Boom diameter at the free end").display("mm");
+    b.real_parameter("delta", m, 0.001, |c, v| Ok(c.geometry.skin = real(v)), "Skin (wall) thickness").display("mm");
+    b.real_parameter("delta_s", m, 0.003, |c, v| Ok(c.geometry.stringer_thickness = real(v)), "Stringer thickness")
+        .display("mm");
+    b.real_parameter("L_s", m, 0.015, |c, v| Ok(c.geometry.stringer_length = real(v)), "Stringer (flange) length")
+        .display("mm");
+    b.parameter(
+        "N_s",
+        Value::Integer(10),
+        |c, v| Ok(c.geometry.stringers = checked("N_s", v, 0..=1000)?),
+        "Number of stringers",
+    )
+    .range(0.0, 1000.0);
+    b.real_parameter("rho_b", Some("kg/m3"), 2700.0, |c, v| Ok(c.geometry.density = real(v)), "Boom material density");
+    b.real_parameter("E", Some("Pa"), 72e9, |c, v| Ok(c.geometry.young = real(v)), "Young's modulus of the boom material")
+        .display("GPa");
+    b.real_parameter(
+        "m_c",
+        Some("kg/m"),
+        30.0,
+        |c, v| Ok(c.geometry.equipment_mass = real(v)),
+        "Mass of internal equipment per unit length (paper section 5)",
+    );
+    b.real_parameter(
+        "gamma",
+        None,
+        0.0,
+        |c, v| Ok(c.geometry.gamma = real(v)),
+        "Equivalent-diameter parameter: D = (D1 + D2)/2 (1 + gamma) (Table 3)",
+    );
+    b.parameter(
+        "paperSection",
+        Value::Boolean(true),
+        |c, v| Ok(c.geometry.paper_section = boolean(v)),
+        "true: the paper's section formulas as printed (2 pi delta D, (D - delta)^4); \
+         false: standard thin wall (pi delta D, (D - 2 delta)^4)",
+    );
+}
+
+fn model_parameters(b: &mut Builder) {
+    b.parameter(
+        "paperRoots",
+        Value::Boolean(false),
+        |c, v| Ok(c.roots = if boolean(v) { Roots::Paper } else { Roots::Exact }),
+        "true: the paper's rounded eigenvalues 1.875, 4.694, 7.855, (2n-1)pi/2; false: exact roots of cos a cosh a = -1",
+    );
+    b.parameter(
+        "nModes",
+        Value::Integer(4),
+        |c, v| Ok(c.modes = checked("nModes", v, 1..=MAX_MODES as i32)? as usize),
+        "Number of cantilever modes kept (1...10)",
+    )
+    .range(1.0, MAX_MODES as f64);
+    b.real_parameter("zeta", None, 0.0, |c, v| Ok(c.zeta = real(v)), "Modal damping ratio of every mode, in [0, 1)")
+        .tunable()
+        .min = Some(0.0);
+    b.real_parameter(
+        "q_inf",
+        Some("Pa"),
+        653.7,
+        |c, v| Ok(c.rotor.dynamic_pressure = real(v)),
+        "Free-stream dynamic pressure of the rotor load (0.5 rho V^2, V = 0.15 * 0.64 * 340.3 m/s)",
+    )
+    .tunable();
+    b.real_parameter("S_F", Some("m2"), 4.269, |c, v| Ok(c.rotor.fuselage_area = real(v)), "Fuselage reference area of the rotor load")
+        .tunable();
+    b.parameter(
+        "loadShape",
+        Value::Integer(1),
+        |c, v| Ok(c.load_shape = LoadShape::from_code(integer(v))?),
+        "How F_z is spread along the boom: 1 half-sine pi/2 sin(pi x/L) (paper), 2 uniform",
+    )
+    .range(1.0, 2.0);
+}
+
+fn rotor_parameters(b: &mut Builder) {
+    b.parameter(
+        "rotor.enabled",
+        Value::Boolean(false),
+        |c, v| Ok(c.rotor.enabled = boolean(v)),
+        "Add the paper's built-in rotor load q_inf S_F/L c_F(t, x) (eq. 2, section 5)",
+    )
+    .tunable();
+    b.real_parameter("rotor.f", Some("Hz"), 6.023, |c, v| Ok(c.rotor.frequency = real(v)), "Main rotor frequency");
+    b.parameter(
+        "rotor.N",
+        Value::Integer(4),
+        |c, v| Ok(c.rotor.blades = checked("rotor.N", v, 1..=16)?),
+        "Number of main rotor blades N (harmonic and exponent of eq. 2)",
+    )
+    .range(1.0, 16.0);
+    b.real_parameter("rotor.alpha1", None, 0.0189, |c, v| Ok(c.rotor.alpha1 = real(v)), "alpha1 of eq. 2 (load scale)");
+    b.real_parameter("rotor.alpha2", None, -0.329, |c, v| Ok(c.rotor.alpha2 = real(v)), "alpha2 of eq. 2");
+    b.real_parameter("rotor.alpha3", None, 0.7891, |c, v| Ok(c.rotor.alpha3 = real(v)), "alpha3 of eq. 2");
+    b.real_parameter("rotor.phase", Some("rad"), 0.15, |c, v| Ok(c.rotor.phase = real(v)), "Phase of eq. 2 (the paper's gamma = 0.15 rad)");
+}
+
+fn inputs(b: &mut Builder) {
+    let v = b.push("F_z", Kind::Real, Role::Input(Input::Total), "Total vertical load on the boom (up positive), spread by loadShape");
+    v.unit = Some("N");
+    v.start = Some(Value::Real(0.0));
+    for i in 0..STRIPS {
+        let doc = format!("Vertical load per length on strip {} of 20, x in [{}L/20, {}L/20]", i + 1, i, i + 1);
+        let v = b.push(format!("q_z[{}]", i + 1), Kind::Real, Role::Input(Input::Strip(i)), doc);
+        v.unit = Some("N/m");
+        v.start = Some(Value::Real(0.0));
+    }
+    let v = b.push("F_tip_z", Kind::Real, Role::Input(Input::Tip), "Vertical point force at the boom tip (up positive)");
+    v.unit = Some("N");
+    v.start = Some(Value::Real(0.0));
+}
+
+fn outputs(b: &mut Builder) {
+    b.output("tip.w", "m", Some("mm"), Output::TipDeflection, "Tip deflection w(L), up positive");
+    b.output("tip.w_dot", "m/s", Some("mm/s"), Output::TipVelocity, "Tip velocity");
+    b.output("tip.w_ddot", "m/s2", None, Output::TipAcceleration, "Tip acceleration");
+    b.output("root.M", "N.m", None, Output::RootMoment, "Root bending moment by force summation (EI w''(0), positive for an upward load)");
+    b.output("root.Q", "N", None, Output::RootShear, "Root shear force by force summation (positive for an upward load)");
+    b.output("root.strain", "m/m", Some("µε"), Output::RootStrain, "Root bending strain (D/2) M/EI of the bottom fibre, tension positive");
+    b.output(
+        "tip.relDeflection",
+        "1",
+        None,
+        Output::RelativeDeflection,
+        "w(L)/L: the paper's 'relative deviation' (its 'microstrains' are this quantity, not surface strain)",
+    );
+    for n in 0..MAX_MODES {
+        b.output(format!("q[{}]", n + 1), "m", Some("mm"), Output::Modal(n), format!("Modal coordinate of mode {} (0 beyond nModes)", n + 1));
+    }
+    for i in 0..STRIPS {
+        let doc = format!("Deflection at the centre of strip {} of 20, x = {}L/40", i + 1, 2 * i + 1);
+        b.output(format!("w[{}]", i + 1), "m", Some("mm"), Output::StripDeflection(i), doc);
+    }
+}
+
+fn calculated(b: &mut Builder) {
+    b.calculated("D", Some("m"), Derived::Diameter, Depends::Diameter, "Equivalent uniform boom diameter");
+    b.calculated("m_L", Some("kg/m"), Derived::MassPerLength, Depends::Mass, "Mass per unit length of the equivalent boom");
+    b.calculated("I", Some("m4"), Derived::Inertia, Depends::Inertia, "Area moment of inertia (skin and stringers)");
+    b.calculated("EI", Some("N.m2"), Derived::Rigidity, Depends::Rigidity, "Flexural rigidity");
+    b.calculated("t0", Some("s"), Derived::TimeScale, Depends::TimeScale, "Reference time L^2/sqrt(EI/m_L)");
+    b.calculated("NomegaBar", None, Derived::BladeFrequency, Depends::BladeFrequency, "Dimensionless blade-passage frequency N Omega t0");
+    for n in 0..MAX_MODES {
+        b.calculated(format!("f[{}]", n + 1), Some("Hz"), Derived::Frequency(n), Depends::Frequencies, format!("Natural frequency of mode {}", n + 1));
+    }
+}
+
+impl Depends {
+    /// Names of the knowns this initial unknown depends on.
+    pub fn names(self) -> Vec<&'static str> {
+        const DIAMETER: &[&str] = &["D1", "D2", "gamma"];
+        const SECTION: &[&str] = &["delta", "delta_s", "L_s", "N_s", "paperSection"];
+        const MASS: &[&str] = &["rho_b", "m_c"];
+        const ROTOR: &[&str] = &["rotor.f", "rotor.N"];
+        const LOADS: &[&str] = &[
+            "paperRoots", "nModes", "loadShape", "q_inf", "S_F", "rotor.enabled", "rotor.alpha1", "rotor.alpha2",
+            "rotor.alpha3", "rotor.phase",
+        ];
+        let groups: &[&[&str]] = match self {
+            Depends::Nothing => &[],
+            Depends::Diameter => &[DIAMETER],
+            Depends::Inertia => &[DIAMETER, SECTION],
+            Depends::Mass => &[DIAMETER, SECTION, MASS],
+            Depends::Rigidity => &[DIAMETER, SECTION, &["E"]],
+            Depends::TimeScale => &[&["L"], DIAMETER, SECTION, MASS, &["E"]],
+            Depends::BladeFrequency => &[&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR],
+            Depends::Frequencies => &[&["L"], DIAMETER, SECTION, MASS, &["E"], &["paperRoots"]],
+            Depends::Loads => &[&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR, LOADS],
+        };
+        let mut names: Vec<&str> = groups.iter().flat_map(|g| g.iter().copied()).collect();
+        if self == Depends::Loads {
+            names.extend(table().iter().filter(|v| matches!(v.role, Role::Input(_))).map(|v| v.name.as_str()));
+        }
+        names
+    }
+}
