@@ -84,9 +84,13 @@ fn guarded(c: fmi2Component, call: Call, body: impl FnOnce(&mut Instance) -> Out
             refusal.status as fmi2Status
         }
         Err(panic) => {
-            let what = panic.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| panic.downcast_ref::<String>().cloned());
+            let what =
+                panic.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| panic.downcast_ref::<String>().cloned());
             inst.poison();
-            inst.log(Status::Fatal, &format!("{}: internal failure ({}); instance unusable", call.name(), what.unwrap_or_default()));
+            inst.log(
+                Status::Fatal,
+                &format!("{}: internal failure ({}); instance unusable", call.name(), what.unwrap_or_default()),
+            );
             FATAL
         }
     }
@@ -150,7 +154,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let sink = Box::new(move |status: Status, category: &str, message: &str| {
             let (category, message) = (c_text(category), c_text(message));
             // SAFETY: the master's logger; the message travels as a "%s" argument.
-            unsafe { logger(env, c_name.as_ptr(), status as fmi2Status, category.as_ptr(), c"%s".as_ptr(), message.as_ptr()) };
+            unsafe {
+                logger(env, c_name.as_ptr(), status as fmi2Status, category.as_ptr(), c"%s".as_ptr(), message.as_ptr())
+            };
         });
         let inst = Instance::new(name.clone().unwrap_or_default(), sink, logging_on != 0);
         let problem = if name.is_none() {
@@ -188,7 +194,12 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     guarded(c, Call::SetDebugLogging, |inst| {
         // SAFETY: FMI passes `n` category strings.
         let list = unsafe { slice(categories, n, "categories") }?;
@@ -237,7 +248,15 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 }
 
 /// Shared body of fmi2GetReal/Integer/Boolean.
-unsafe fn get<T>(c: fmi2Component, call: Call, kind: Kind, vr: *const u32, n: usize, out: *mut T, put: fn(Value) -> T) -> fmi2Status {
+unsafe fn get<T>(
+    c: fmi2Component,
+    call: Call,
+    kind: Kind,
+    vr: *const u32,
+    n: usize,
+    out: *mut T,
+    put: fn(Value) -> T,
+) -> fmi2Status {
     guarded(c, call, |inst| {
         // SAFETY: FMI passes `n` value references and `n` writable values.
         let (vrs, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(out, n, "value")?) };
@@ -246,7 +265,14 @@ unsafe fn get<T>(c: fmi2Component, call: Call, kind: Kind, vr: *const u32, n: us
 }
 
 /// Shared body of fmi2SetReal/Integer/Boolean.
-unsafe fn set<T: Copy>(c: fmi2Component, call: Call, vr: *const u32, n: usize, values: *const T, take: fn(T) -> Value) -> fmi2Status {
+unsafe fn set<T: Copy>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const u32,
+    n: usize,
+    values: *const T,
+    take: fn(T) -> Value,
+) -> fmi2Status {
     guarded(c, call, |inst| {
         // SAFETY: FMI passes `n` value references and `n` values.
         let (vrs, values) = unsafe { (slice(vr, n, "vr")?, slice(values, n, "value")?) };
@@ -278,17 +304,32 @@ pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const u32, n: usize,
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const u32, n: usize, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     unsafe { get(c, Call::GetInteger, Kind::Integer, vr, n, value, integer_of) }
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const u32, n: usize, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     unsafe { get(c, Call::GetBoolean, Kind::Boolean, vr, n, value, boolean_of) }
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const u32, n: usize, _value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    _value: *mut fmi2String,
+) -> fmi2Status {
     guarded(c, Call::GetString, |_| no_strings(vr, n))
 }
 
@@ -298,17 +339,32 @@ pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const u32, n: usize,
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const u32, n: usize, value: *const fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
     unsafe { set(c, Call::SetInteger, vr, n, value, Value::Integer) }
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const u32, n: usize, value: *const fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
     unsafe { set(c, Call::SetBoolean, vr, n, value, |b| Value::Boolean(b != 0)) }
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const u32, n: usize, _value: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    _value: *const fmi2String,
+) -> fmi2Status {
     guarded(c, Call::SetString, |_| no_strings(vr, n))
 }
 
@@ -369,7 +425,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUs
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     guarded(c, Call::SerializedFmuStateSize, |_| {
         let bytes = unsafe { fmu_state(state) }?.snapshot.to_bytes(model_hash());
         // SAFETY: NULL is checked.
@@ -381,7 +441,12 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    out: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     guarded(c, Call::SerializeFmuState, |_| {
         let bytes = unsafe { fmu_state(state) }?.snapshot.to_bytes(model_hash());
         if size < bytes.len() {
@@ -395,7 +460,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUs
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     guarded(c, Call::DeserializeFmuState, |_| {
         // SAFETY: the master provides `size` readable bytes.
         let bytes = unsafe { slice(bytes as *const u8, size, "serializedState") }?;
@@ -426,28 +496,51 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     guarded(c, Call::GetDirectionalDerivative, |inst| {
         // SAFETY: FMI passes arrays of the given lengths.
         let (u, k, s, o) = unsafe {
-            (slice(unknowns, n_unknown, "vUnknown_ref")?, slice(knowns, n_known, "vKnown_ref")?, slice(seed, n_known, "dvKnown")?, slice_mut(out, n_unknown, "dvUnknown")?)
+            (
+                slice(unknowns, n_unknown, "vUnknown_ref")?,
+                slice(knowns, n_known, "vKnown_ref")?,
+                slice(seed, n_known, "dvKnown")?,
+                slice_mut(out, n_unknown, "dvUnknown")?,
+            )
         };
         inst.directional_derivative(u, k, s, o)
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, vr: *const u32, n: usize, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const u32,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
     guarded(c, Call::SetRealInputDerivatives, |inst| {
         // SAFETY: FMI passes arrays of length `n`.
-        let (vrs, orders, values) = unsafe { (slice(vr, n, "vr")?, slice(order, n, "order")?, slice(value, n, "value")?) };
+        let (vrs, orders, values) =
+            unsafe { (slice(vr, n, "vr")?, slice(order, n, "order")?, slice(value, n, "value")?) };
         inst.set_input_rates(vrs, orders, values)
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const u32, _n: usize, _order: *const fmi2Integer, _value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const u32,
+    _n: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
     guarded(c, Call::GetRealOutputDerivatives, |_| refuse("not supported: maxOutputDerivativeOrder is 0"))
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, time: fmi2Real, h: fmi2Real, _no_prior: fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    time: fmi2Real,
+    h: fmi2Real,
+    _no_prior: fmi2Boolean,
+) -> fmi2Status {
     guarded(c, Call::DoStep, |inst| inst.do_step(time, h))
 }
 
@@ -463,7 +556,12 @@ const TERMINATED: c_int = 3;
 
 /// Status queries: steps complete synchronously, so there is never a
 /// pending step; what can be answered is answered.
-fn status_query<T>(c: fmi2Component, kind: c_int, out: *mut T, answer: impl FnOnce(&mut Instance, c_int) -> Option<T>) -> fmi2Status {
+fn status_query<T>(
+    c: fmi2Component,
+    kind: c_int,
+    out: *mut T,
+    answer: impl FnOnce(&mut Instance, c_int) -> Option<T>,
+) -> fmi2Status {
     guarded(c, Call::GetStatus, |inst| {
         // SAFETY: NULL is checked.
         let Some(out) = (unsafe { out.as_mut() }) else { return refuse("value is NULL") };

@@ -51,7 +51,11 @@ impl Call {
             Terminate | DoStep => &[StepComplete],
             GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => READABLE,
             SetReal | SetInteger | SetBoolean | SetString | SetRealInputDerivatives => WRITABLE,
-            GetFmuState | SetFmuState | FreeFmuState | SerializedFmuStateSize | SerializeFmuState
+            GetFmuState
+            | SetFmuState
+            | FreeFmuState
+            | SerializedFmuStateSize
+            | SerializeFmuState
             | DeserializeFmuState => ANY_BUT_FATAL,
             GetRealOutputDerivatives | GetStatus => &[StepComplete, Terminated],
             // steps never stay in progress: there is nothing to cancel

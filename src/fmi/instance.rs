@@ -274,7 +274,9 @@ impl Instance {
             }
         }
         match var.role {
-            Role::Output(_) | Role::Calculated(_) => refuse(format!("{name} is a {} and cannot be set", var.causality())),
+            Role::Output(_) | Role::Calculated(_) => {
+                refuse(format!("{name} is a {} and cannot be set", var.causality()))
+            }
             Role::Input(_) => Ok(false),
             Role::Parameter { tunable, .. } => match self.phase {
                 Phase::StepComplete if tunable => Ok(true),
@@ -301,7 +303,10 @@ impl Instance {
                 return refuse(format!("{} is not an input: no input derivative", var.name));
             }
             if *order != 1 {
-                return refuse(format!("derivative order {order} of {} unsupported: maxInputDerivativeOrder is 1", var.name));
+                return refuse(format!(
+                    "derivative order {order} of {} unsupported: maxInputDerivativeOrder is 1",
+                    var.name
+                ));
             }
             if !rate.is_finite() {
                 return refuse(format!("derivative of {} = {rate} rejected: values must be finite", var.name));
@@ -380,7 +385,13 @@ impl Instance {
     }
 
     /// ∂(unknowns)/∂(knowns) · seed: exact, as the outputs are linear in the inputs.
-    pub fn directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> Outcome {
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Outcome {
         let mut delta = Loads::default();
         for (vr, s) in knowns.iter().zip(seed) {
             match Self::variable(*vr, Kind::Real)?.role {
@@ -388,7 +399,12 @@ impl Instance {
                     let now = load_of(&delta, input);
                     set_load(&mut delta, input, now + s);
                 }
-                _ => return refuse(format!("{} is not an input: only inputs are knowns here", by_vr(*vr).expect("known").name)),
+                _ => {
+                    return refuse(format!(
+                        "{} is not an input: only inputs are knowns here",
+                        by_vr(*vr).expect("known").name
+                    ))
+                }
             }
         }
         let sim = self.simulation()?;

@@ -91,7 +91,10 @@ pub type Apply = fn(&mut BoomConfig, Value) -> Result<(), ParamError>;
 #[derive(Clone, Copy)]
 pub enum Role {
     /// A parameter; `tunable` ones may change in step mode.
-    Parameter { apply: Apply, tunable: bool },
+    Parameter {
+        apply: Apply,
+        tunable: bool,
+    },
     Input(Input),
     Output(Output),
     Calculated(Derived),
@@ -193,7 +196,13 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
 struct Builder(Vec<Variable>);
 
 impl Builder {
-    fn push(&mut self, name: impl Into<String>, kind: Kind, role: Role, description: impl Into<String>) -> &mut Variable {
+    fn push(
+        &mut self,
+        name: impl Into<String>,
+        kind: Kind,
+        role: Role,
+        description: impl Into<String>,
+    ) -> &mut Variable {
         let vr = self.0.len() as u32;
         self.0.push(Variable {
             vr,
@@ -211,7 +220,14 @@ impl Builder {
         self.0.last_mut().expect("just pushed")
     }
 
-    fn real_parameter(&mut self, name: &str, unit: Option<&'static str>, start: f64, apply: Apply, doc: &str) -> &mut Variable {
+    fn real_parameter(
+        &mut self,
+        name: &str,
+        unit: Option<&'static str>,
+        start: f64,
+        apply: Apply,
+        doc: &str,
+    ) -> &mut Variable {
         let v = self.push(name, Kind::Real, Role::Parameter { apply, tunable: false }, doc);
         v.unit = unit;
         v.start = Some(Value::Real(start));
@@ -224,7 +240,14 @@ impl Builder {
         v
     }
 
-    fn output(&mut self, name: impl Into<String>, unit: &'static str, display: Option<&'static str>, out: Output, doc: impl Into<String>) {
+    fn output(
+        &mut self,
+        name: impl Into<String>,
+        unit: &'static str,
+        display: Option<&'static str>,
+        out: Output,
+        doc: impl Into<String>,
+    ) {
         let depends = if out.has_feedthrough() { Depends::Loads } else { Depends::Nothing };
         let v = self.push(name, Kind::Real, Role::Output(out), doc);
         v.unit = Some(unit);
@@ -232,7 +255,14 @@ impl Builder {
         v.depends = depends;
     }
 
-    fn calculated(&mut self, name: impl Into<String>, unit: Option<&'static str>, d: Derived, depends: Depends, doc: impl Into<String>) {
+    fn calculated(
+        &mut self,
+        name: impl Into<String>,
+        unit: Option<&'static str>,
+        d: Derived,
+        depends: Depends,
+        doc: impl Into<String>,
+    ) {
         let v = self.push(name, Kind::Real, Role::Calculated(d), doc);
         v.unit = unit;
         v.depends = depends;
@@ -279,9 +309,16 @@ fn build() -> Vec<Variable> {
 fn geometry_parameters(b: &mut Builder) {
     let m = Some("m");
     b.real_parameter("L", m, 4.0, |c, v| Ok(c.geometry.length = real(v)), "Boom length (Table 2)");
-    b.real_parameter("D1", m, 0.546, |c, v| Ok(c.geometry.d_root = real(v)), "Boom diameter at the fuselage (clamped) end")
+    b.real_parameter(
+        "D1",
+        m,
+        0.546,
+        |c, v| Ok(c.geometry.d_root = real(v)),
+        "Boom diameter at the fuselage (clamped) end",
+    )
+    .display("mm");
+    b.real_parameter("D2", m, 0.346, |c, v| Ok(c.geometry.d_tip = real(v)), "Boom diameter at the free end")
         .display("mm");
-    b.real_parameter("D2", m, 0.346, |c, v| Ok(c.geometry.d_tip = real(v)), "Boom diameter at the free end").display("mm");
     b.real_parameter("delta", m, 0.001, |c, v| Ok(c.geometry.skin = real(v)), "Skin (wall) thickness").display("mm");
     b.real_parameter("delta_s", m, 0.003, |c, v| Ok(c.geometry.stringer_thickness = real(v)), "Stringer thickness")
         .display("mm");
@@ -295,8 +332,14 @@ fn geometry_parameters(b: &mut Builder) {
     )
     .range(0.0, 1000.0);
     b.real_parameter("rho_b", Some("kg/m3"), 2700.0, |c, v| Ok(c.geometry.density = real(v)), "Boom material density");
-    b.real_parameter("E", Some("Pa"), 72e9, |c, v| Ok(c.geometry.young = real(v)), "Young's modulus of the boom material")
-        .display("GPa");
+    b.real_parameter(
+        "E",
+        Some("Pa"),
+        72e9,
+        |c, v| Ok(c.geometry.young = real(v)),
+        "Young's modulus of the boom material",
+    )
+    .display("GPa");
     b.real_parameter(
         "m_c",
         Some("kg/m"),
@@ -345,8 +388,14 @@ fn model_parameters(b: &mut Builder) {
         "Free-stream dynamic pressure of the rotor load (0.5 rho V^2, V = 0.15 * 0.64 * 340.3 m/s)",
     )
     .tunable();
-    b.real_parameter("S_F", Some("m2"), 4.269, |c, v| Ok(c.rotor.fuselage_area = real(v)), "Fuselage reference area of the rotor load")
-        .tunable();
+    b.real_parameter(
+        "S_F",
+        Some("m2"),
+        4.269,
+        |c, v| Ok(c.rotor.fuselage_area = real(v)),
+        "Fuselage reference area of the rotor load",
+    )
+    .tunable();
     b.parameter(
         "loadShape",
         Value::Integer(1),
@@ -375,11 +424,22 @@ fn rotor_parameters(b: &mut Builder) {
     b.real_parameter("rotor.alpha1", None, 0.0189, |c, v| Ok(c.rotor.alpha1 = real(v)), "alpha1 of eq. 2 (load scale)");
     b.real_parameter("rotor.alpha2", None, -0.329, |c, v| Ok(c.rotor.alpha2 = real(v)), "alpha2 of eq. 2");
     b.real_parameter("rotor.alpha3", None, 0.7891, |c, v| Ok(c.rotor.alpha3 = real(v)), "alpha3 of eq. 2");
-    b.real_parameter("rotor.phase", Some("rad"), 0.15, |c, v| Ok(c.rotor.phase = real(v)), "Phase of eq. 2 (the paper's gamma = 0.15 rad)");
+    b.real_parameter(
+        "rotor.phase",
+        Some("rad"),
+        0.15,
+        |c, v| Ok(c.rotor.phase = real(v)),
+        "Phase of eq. 2 (the paper's gamma = 0.15 rad)",
+    );
 }
 
 fn inputs(b: &mut Builder) {
-    let v = b.push("F_z", Kind::Real, Role::Input(Input::Total), "Total vertical load on the boom (up positive), spread by loadShape");
+    let v = b.push(
+        "F_z",
+        Kind::Real,
+        Role::Input(Input::Total),
+        "Total vertical load on the boom (up positive), spread by loadShape",
+    );
     v.unit = Some("N");
     v.start = Some(Value::Real(0.0));
     for i in 0..STRIPS {
@@ -388,7 +448,8 @@ fn inputs(b: &mut Builder) {
         v.unit = Some("N/m");
         v.start = Some(Value::Real(0.0));
     }
-    let v = b.push("F_tip_z", Kind::Real, Role::Input(Input::Tip), "Vertical point force at the boom tip (up positive)");
+    let v =
+        b.push("F_tip_z", Kind::Real, Role::Input(Input::Tip), "Vertical point force at the boom tip (up positive)");
     v.unit = Some("N");
     v.start = Some(Value::Real(0.0));
 }
@@ -397,9 +458,27 @@ fn outputs(b: &mut Builder) {
     b.output("tip.w", "m", Some("mm"), Output::TipDeflection, "Tip deflection w(L), up positive");
     b.output("tip.w_dot", "m/s", Some("mm/s"), Output::TipVelocity, "Tip velocity");
     b.output("tip.w_ddot", "m/s2", None, Output::TipAcceleration, "Tip acceleration");
-    b.output("root.M", "N.m", None, Output::RootMoment, "Root bending moment by force summation (EI w''(0), positive for an upward load)");
-    b.output("root.Q", "N", None, Output::RootShear, "Root shear force by force summation (positive for an upward load)");
-    b.output("root.strain", "m/m", Some("µε"), Output::RootStrain, "Root bending strain (D/2) M/EI of the bottom fibre, tension positive");
+    b.output(
+        "root.M",
+        "N.m",
+        None,
+        Output::RootMoment,
+        "Root bending moment by force summation (EI w''(0), positive for an upward load)",
+    );
+    b.output(
+        "root.Q",
+        "N",
+        None,
+        Output::RootShear,
+        "Root shear force by force summation (positive for an upward load)",
+    );
+    b.output(
+        "root.strain",
+        "m/m",
+        Some("µε"),
+        Output::RootStrain,
+        "Root bending strain (D/2) M/EI of the bottom fibre, tension positive",
+    );
     b.output(
         "tip.relDeflection",
         "1",
@@ -408,7 +487,13 @@ fn outputs(b: &mut Builder) {
         "w(L)/L: the paper's 'relative deviation' (its 'microstrains' are this quantity, not surface strain)",
     );
     for n in 0..MAX_MODES {
-        b.output(format!("q[{}]", n + 1), "m", Some("mm"), Output::Modal(n), format!("Modal coordinate of mode {} (0 beyond nModes)", n + 1));
+        b.output(
+            format!("q[{}]", n + 1),
+            "m",
+            Some("mm"),
+            Output::Modal(n),
+            format!("Modal coordinate of mode {} (0 beyond nModes)", n + 1),
+        );
     }
     for i in 0..STRIPS {
         let doc = format!("Deflection at the centre of strip {} of 20, x = {}L/40", i + 1, 2 * i + 1);
@@ -418,13 +503,31 @@ fn outputs(b: &mut Builder) {
 
 fn calculated(b: &mut Builder) {
     b.calculated("D", Some("m"), Derived::Diameter, Depends::Diameter, "Equivalent uniform boom diameter");
-    b.calculated("m_L", Some("kg/m"), Derived::MassPerLength, Depends::Mass, "Mass per unit length of the equivalent boom");
+    b.calculated(
+        "m_L",
+        Some("kg/m"),
+        Derived::MassPerLength,
+        Depends::Mass,
+        "Mass per unit length of the equivalent boom",
+    );
     b.calculated("I", Some("m4"), Derived::Inertia, Depends::Inertia, "Area moment of inertia (skin and stringers)");
     b.calculated("EI", Some("N.m2"), Derived::Rigidity, Depends::Rigidity, "Flexural rigidity");
     b.calculated("t0", Some("s"), Derived::TimeScale, Depends::TimeScale, "Reference time L^2/sqrt(EI/m_L)");
-    b.calculated("NomegaBar", None, Derived::BladeFrequency, Depends::BladeFrequency, "Dimensionless blade-passage frequency N Omega t0");
+    b.calculated(
+        "NomegaBar",
+        None,
+        Derived::BladeFrequency,
+        Depends::BladeFrequency,
+        "Dimensionless blade-passage frequency N Omega t0",
+    );
     for n in 0..MAX_MODES {
-        b.calculated(format!("f[{}]", n + 1), Some("Hz"), Derived::Frequency(n), Depends::Frequencies, format!("Natural frequency of mode {}", n + 1));
+        b.calculated(
+            format!("f[{}]", n + 1),
+            Some("Hz"),
+            Derived::Frequency(n),
+            Depends::Frequencies,
+            format!("Natural frequency of mode {}", n + 1),
+        );
     }
 }
 
@@ -436,8 +539,16 @@ impl Depends {
         const MASS: &[&str] = &["rho_b", "m_c"];
         const ROTOR: &[&str] = &["rotor.f", "rotor.N"];
         const LOADS: &[&str] = &[
-            "paperRoots", "nModes", "loadShape", "q_inf", "S_F", "rotor.enabled", "rotor.alpha1", "rotor.alpha2",
-            "rotor.alpha3", "rotor.phase",
+            "paperRoots",
+            "nModes",
+            "loadShape",
+            "q_inf",
+            "S_F",
+            "rotor.enabled",
+            "rotor.alpha1",
+            "rotor.alpha2",
+            "rotor.alpha3",
+            "rotor.phase",
         ];
         let groups: &[&[&str]] = match self {
             Depends::Nothing => &[],

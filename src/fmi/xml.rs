@@ -169,7 +169,8 @@ fn variable(x: &mut Xml, v: &Variable) {
     });
     let (min, max) = (v.min.map(|m| m.to_string()), v.max.map(|m| m.to_string()));
     let mut attrs: Vec<(&str, &str)> = Vec::new();
-    let optional = [("unit", v.unit), ("displayUnit", v.display_unit), ("min", min.as_deref()), ("max", max.as_deref())];
+    let optional =
+        [("unit", v.unit), ("displayUnit", v.display_unit), ("min", min.as_deref()), ("max", max.as_deref())];
     attrs.extend(optional.iter().filter_map(|(k, val)| val.map(|val| (*k, val))));
     if let Some(s) = &start {
         attrs.push(("start", s));

@@ -1,0 +1,63 @@
+//! modelDescription.xml: generated from the variable table, committed, and
+//! consistent with what the importers read.
+
+use fmi::fmi2::schema::Fmi2ModelDescription;
+use sha2::{Digest, Sha256};
+use std::str::FromStr;
+use tailboom::fmi::variables::{table, Role};
+use tailboom::fmi::xml::{guid, model_description};
+
+#[test]
+fn committed_description_is_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml");
+    let committed = std::fs::read_to_string(path).expect("modelDescription/modelDescription.xml is committed");
+    assert!(
+        committed == model_description(),
+        "modelDescription/modelDescription.xml is stale: run `cargo run --release -p fmu-build -- --update-description`"
+    );
+}
+
+#[test]
+fn guid_is_the_hash_of_the_description() {
+    let blank = model_description().replace(guid(), "");
+    let digest = Sha256::digest(blank.as_bytes());
+    let hex: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
+    assert_eq!(guid().replace(['{', '}', '-'], ""), hex);
+}
+
+#[test]
+fn importer_reads_every_variable_back() {
+    let md = Fmi2ModelDescription::from_str(model_description()).expect("fmi-schema parses it");
+    let vars = &md.model_variables.variables;
+    assert_eq!(vars.len(), table().len());
+    for (parsed, ours) in vars.iter().zip(table()) {
+        assert_eq!(parsed.name, ours.name);
+        assert_eq!(parsed.value_reference, ours.vr);
+    }
+    let mut names: Vec<&str> = table().iter().map(|v| v.name.as_str()).collect();
+    names.sort();
+    names.dedup();
+    assert_eq!(names.len(), table().len(), "names are unique");
+    let cs = md.co_simulation.expect("a CoSimulation element");
+    assert_eq!(cs.model_identifier, "TailBoom");
+}
+
+#[test]
+fn every_real_has_a_unit_or_is_dimensionless_by_name() {
+    let dimensionless = ["gamma", "zeta", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3", "NomegaBar"];
+    for v in table().iter().filter(|v| v.kind == tailboom::fmi::variables::Kind::Real) {
+        assert!(v.unit.is_some() || dimensionless.contains(&v.name.as_str()), "{} has no unit", v.name);
+        assert!(!v.description.is_empty(), "{} has no description", v.name);
+    }
+}
+
+#[test]
+fn outputs_feed_through_only_where_the_physics_does() {
+    let xml = model_description();
+    let outputs = &xml[xml.find("<Outputs>").unwrap()..xml.find("</Outputs>").unwrap()];
+    let count = table().iter().filter(|v| matches!(v.role, Role::Output(_))).count();
+    assert_eq!(outputs.matches("<Unknown").count(), count);
+    let with_inputs =
+        outputs.lines().filter(|l| l.contains("dependencies=\"") && !l.contains("dependencies=\"\"")).count();
+    assert_eq!(with_inputs, 4, "tip.w_ddot, root.M, root.Q, root.strain feed through");
+}
