@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# All of TailBoom's tests, from a fresh machine: installs what they need,
+# runs the Rust tests, packs the FMU, and runs it in fmpy, libcosimpy and
+# fmutool, then valgrind on a native co-simulation.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export CARGO_TERM_COLOR=never
+
+scripts/setup.sh --python
+
+echo "== Rust tests (physics, FMI ABI, packed FMU through the fmi crate)"
+cargo test --workspace
+
+echo "== pack target/fmu/TailBoom.fmu"
+cargo run --release -p fmu-build
+cargo build --release --example physics_trace
+
+echo "== Python masters (fmpy, libcosimpy, fmutool)"
+.venv/bin/python -m pytest -q tests/python
+
+if [ -x scripts/valgrind.sh ]; then
+  echo "== valgrind memcheck"
+  scripts/valgrind.sh
+fi
