@@ -66,6 +66,8 @@ pub struct Boom {
     pub modes: Vec<Mode>,
     /// Harmonics of the rotor load's time factor (empty when disabled).
     pub harmonics: Vec<Harmonic>,
+    /// Root strain per root moment, (D/2)/EI [1/(N·m)].
+    pub strain_per_moment: f64,
 }
 
 impl Boom {
@@ -76,7 +78,8 @@ impl Boom {
         let modes = (1..=config.modes)
             .map(|n| Mode::new(ModeShape::nth(n, config.roots), &config, &section, &harmonics))
             .collect();
-        Ok(Boom { config, section, modes, harmonics })
+        let strain_per_moment = 0.5 * section.diameter / section.rigidity;
+        Ok(Boom { config, section, modes, harmonics, strain_per_moment })
     }
 
     /// Strip centres x̄_i = (i − ½)/20.

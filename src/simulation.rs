@@ -7,6 +7,7 @@ use crate::load::{Loads, STRIPS};
 use crate::oscillator::StepCoefficients;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
+use std::cell::{Cell, Ref, RefCell};
 
 /// Everything that changes in time: a plain value, snapshot with serde.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -47,10 +48,26 @@ pub struct Simulation {
     /// Rounding carried by the compensated sum of the step sizes.
     time_carry: f64,
     cache: Option<StepCache>,
+    /// Resultant force and root moment of the strip loads alone.
+    strip_resultant: (f64, f64),
+    /// What the outputs need now, recomputed on first use after a change of
+    /// state, time or load (so a step followed by a new load costs one).
+    now: RefCell<Now>,
+    stale: Cell<bool>,
+}
+
+/// Modal accelerations, the applied resultant (force, root moment), the tip
+/// acceleration and the root loads, now.
+#[derive(Clone, Debug, Default)]
+struct Now {
+    accel: Vec<f64>,
+    applied: (f64, f64),
+    tip_acceleration: f64,
+    root: RootLoads,
 }
 
 /// Root loads: shear [N], bending moment [N·m], bottom-fibre strain [1].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RootLoads {
     pub shear: f64,
     pub moment: f64,
@@ -74,6 +91,9 @@ impl Simulation {
             ramping: false,
             time_carry: 0.0,
             cache: None,
+            strip_resultant: (0.0, 0.0),
+            now: RefCell::new(Now { accel: vec![0.0; n], ..Now::default() }),
+            stale: Cell::new(true),
         };
         sim.update_phasors();
         Ok(sim)
@@ -91,6 +111,11 @@ impl Simulation {
         self.state.time
     }
 
+    /// Whether load rates are set (first-order hold over the next steps).
+    pub fn is_ramping(&self) -> bool {
+        self.ramping
+    }
+
     /// Restores a state of this same boom (as taken by [`Simulation::state`]).
     pub fn set_state(&mut self, state: BoomState) -> Result<(), ParamError> {
         let n = self.boom.modes.len();
@@ -106,7 +131,9 @@ impl Simulation {
         self.force.update(&self.boom.modes, None, &self.state.loads);
         self.force_rate.update(&self.boom.modes, None, &self.state.rates);
         self.ramping = self.state.rates != Loads::default();
+        self.update_strip_resultant();
         self.update_phasors();
+        self.stale.set(true);
         Ok(())
     }
 
@@ -116,7 +143,10 @@ impl Simulation {
         if time != self.state.time {
             self.state.time = time;
             self.time_carry = 0.0;
-            self.update_phasors();
+            if !self.phasors.is_empty() {
+                self.update_phasors();
+                self.stale.set(true);
+            }
         }
     }
 
@@ -136,12 +166,18 @@ impl Simulation {
             *x = q.get(n).copied().unwrap_or(0.0);
             *v = q_dot.get(n).copied().unwrap_or(0.0);
         }
+        self.stale.set(true);
     }
 
     /// Holds `loads` from now on (rates stay as they are).
     pub fn set_loads(&mut self, loads: &Loads) {
+        let strips_changed = loads.strips != self.state.loads.strips;
         self.force.update(&self.boom.modes, Some(&self.state.loads), loads);
         self.state.loads = *loads;
+        if strips_changed {
+            self.update_strip_resultant();
+        }
+        self.stale.set(true);
     }
 
     /// Holds a new total force `F_z` and tip force, strip loads unchanged:
@@ -150,6 +186,7 @@ impl Simulation {
         self.state.loads.total = total;
         self.state.loads.tip = tip;
         self.force.update_points(&self.boom.modes, total, tip);
+        self.stale.set(true);
     }
 
     /// Rates of the loads over the coming steps (first-order hold).
@@ -159,7 +196,48 @@ impl Simulation {
         self.ramping = *rates != Loads::default();
     }
 
+    fn update_strip_resultant(&mut self) {
+        let strips = Loads { strips: self.state.loads.strips, ..Loads::default() };
+        self.strip_resultant = strips.resultant(self.boom.section.length);
+    }
+
+    /// The modal accelerations and applied resultant, recomputed if stale.
+    fn now(&self) -> Ref<'_, Now> {
+        if self.stale.get() {
+            self.refresh(&mut self.now.borrow_mut());
+            self.stale.set(false);
+        }
+        self.now.borrow()
+    }
+
+    fn refresh(&self, now: &mut Now) {
+        let length = self.boom.section.length;
+        let rotor = self.boom.config.rotor.force_scale()
+            * self.boom.harmonics.iter().zip(&self.phasors).map(|(h, z)| h.amplitude * z.re).sum::<f64>();
+        let loads = &self.state.loads;
+        let (strip_force, strip_moment) = self.strip_resultant;
+        // The rotor load is the half-sine shape: its resultant acts at mid-boom.
+        now.applied = (
+            strip_force + loads.total + loads.tip + rotor,
+            strip_moment + 0.5 * length * (loads.total + rotor) + length * loads.tip,
+        );
+        let (q, q_dot, force) = (&self.state.q, &self.state.q_dot, &self.force.modal);
+        for (n, (a, m)) in now.accel.iter_mut().zip(&self.boom.modes).enumerate() {
+            let osc = m.oscillator;
+            *a = force[n] - 2.0 * osc.zeta * osc.omega * q_dot[n] - osc.omega * osc.omega * q[n];
+        }
+        if !self.phasors.is_empty() {
+            for (a, m) in now.accel.iter_mut().zip(&self.boom.modes) {
+                *a += m.rotor.iter().zip(&self.phasors).map(|(r, z)| r * z.re).sum::<f64>();
+            }
+        }
+        (now.tip_acceleration, now.root) = self.inertia_balance(now.applied, &now.accel);
+    }
+
     fn update_phasors(&mut self) {
+        if self.boom.harmonics.is_empty() {
+            return;
+        }
         let count = self.boom.harmonics.len();
         let base = Complex64::from_polar(1.0, self.boom.rotor_angle(self.state.time));
         self.phasors.clear();
@@ -223,23 +301,17 @@ impl Simulation {
         if self.ramping {
             state.loads = state.loads.advanced(&state.rates, h);
             self.force.advance(&self.force_rate, h);
+            self.update_strip_resultant();
         }
         if harmonics > 0 {
             self.update_phasors();
         }
+        self.stale.set(true);
     }
 
-    /// Modal force of mode n now: external loads plus the rotor load.
-    fn modal_force(&self, n: usize) -> f64 {
-        let rotor = &self.boom.modes[n].rotor;
-        self.force.modal[n] + rotor.iter().zip(&self.phasors).map(|(a, z)| a * z.re).sum::<f64>()
-    }
-
-    /// q̈_n from the equation of motion.
+    /// q̈_n from the equation of motion, now.
     pub fn modal_acceleration(&self, n: usize) -> f64 {
-        let osc = self.boom.modes[n].oscillator;
-        let (x, v) = (self.state.q[n], self.state.q_dot[n]);
-        self.modal_force(n) - 2.0 * osc.zeta * osc.omega * v - osc.omega * osc.omega * x
+        self.now().accel[n]
     }
 
     /// Σ_n c_n(mode) · s_n for a per-mode weight and a per-mode signal.
@@ -259,7 +331,7 @@ impl Simulation {
 
     /// Tip acceleration [m/s²].
     pub fn tip_acceleration(&self) -> f64 {
-        self.modal_sum(|m| m.tip, |n| self.modal_acceleration(n))
+        self.now().tip_acceleration
     }
 
     /// Deflection w(x) at any x ∈ [0, L] [m].
@@ -278,21 +350,10 @@ impl Simulation {
         std::array::from_fn(|i| self.strip_deflection(i))
     }
 
-    /// Resultant and root moment of all applied loads (external and rotor).
-    fn applied_resultant(&self) -> (f64, f64) {
-        let length = self.boom.section.length;
-        let (force, moment) = self.state.loads.resultant(length);
-        let rotor = self.boom.config.rotor.force_scale()
-            * self.boom.harmonics.iter().zip(&self.phasors).map(|(h, z)| h.amplitude * z.re).sum::<f64>();
-        // The rotor load is the half-sine shape: resultant at mid-boom.
-        (force + rotor, moment + 0.5 * length * rotor)
-    }
-
     /// Root shear, moment and strain by force summation: the applied loads
     /// minus the inertia loads m_L ẅ, exact in the static limit for any mode count.
     pub fn root_loads(&self) -> RootLoads {
-        let (force, moment) = self.applied_resultant();
-        self.root_from(force, moment, |n| self.modal_acceleration(n))
+        self.now().root
     }
 
     /// The jump of (tip acceleration, root loads) when `loads` are added at
@@ -301,17 +362,22 @@ impl Simulation {
     pub fn feedthrough(&self, loads: &Loads) -> (f64, RootLoads) {
         let mut modal = ModalLoad::new(self.boom.modes.len());
         modal.update(&self.boom.modes, None, loads);
-        let (force, moment) = loads.resultant(self.boom.section.length);
-        let tip = self.modal_sum(|m| m.tip, |n| modal.modal[n]);
-        (tip, self.root_from(force, moment, |n| modal.modal[n]))
+        self.inertia_balance(loads.resultant(self.boom.section.length), &modal.modal)
     }
 
-    fn root_from(&self, force: f64, moment: f64, accel: impl Fn(usize) -> f64) -> RootLoads {
+    /// Tip acceleration and root loads from the applied (force, moment) and
+    /// the modal accelerations: one pass, the root loads by force summation.
+    fn inertia_balance(&self, (force, moment): (f64, f64), accel: &[f64]) -> (f64, RootLoads) {
+        let (mut tip, mut area, mut arm) = (0.0, 0.0, 0.0);
+        for (m, a) in self.boom.modes.iter().zip(accel) {
+            tip += m.tip * a;
+            area += m.area * a;
+            arm += m.moment_arm * a;
+        }
         let sec = &self.boom.section;
         let inertia = sec.mass_per_length * sec.length;
-        let shear = force - inertia * self.modal_sum(|m| m.area, &accel);
-        let moment = moment - inertia * sec.length * self.modal_sum(|m| m.moment_arm, &accel);
-        RootLoads { shear, moment, strain: 0.5 * sec.diameter * moment / sec.rigidity }
+        let moment = moment - inertia * sec.length * arm;
+        (tip, RootLoads { shear: force - inertia * area, moment, strain: moment * self.boom.strain_per_moment })
     }
 
     /// Root moment from the mode shapes' curvature, EI w''(0): converges

@@ -202,7 +202,9 @@ impl Instance {
     /// The simulation, built from the current parameters when needed.
     fn simulation(&mut self) -> Outcome<&mut Simulation> {
         if self.sim.is_none() {
-            self.sim = Some(build(&self.values, self.start_time, &self.loads)?);
+            let mut sim = build(&self.values, self.start_time, &self.loads)?;
+            sim.set_load_rates(&self.rates);
+            self.sim = Some(sim);
         }
         Ok(self.sim.as_mut().expect("just built"))
     }
@@ -221,8 +223,8 @@ impl Instance {
             let var = Self::variable(*vr, kind)?;
             let value = match var.role {
                 Role::Parameter { .. } | Role::Input(_) => self.values[var.vr as usize].expect("stored"),
-                Role::Output(o) => Value::Real(self.output(o)?),
-                Role::Calculated(d) => Value::Real(self.derived(d)?),
+                Role::Output(o) => Value::Real(output(self.simulation()?, o)),
+                Role::Calculated(d) => Value::Real(derived(self.simulation()?.boom(), d)),
             };
             put(i, value);
         }
@@ -317,8 +319,10 @@ impl Instance {
                 set_load(&mut self.rates, input, *rate);
             }
         }
-        let rates = self.rates;
-        self.simulation()?.set_load_rates(&rates);
+        // Held until the boom is built (with the rates) if it is not yet.
+        if let Some(sim) = self.sim.as_mut() {
+            sim.set_load_rates(&self.rates);
+        }
         Ok(())
     }
 
@@ -333,7 +337,7 @@ impl Instance {
         }
         sim.set_time(time);
         sim.step(h);
-        if self.rates != Loads::default() {
+        if sim.is_ramping() {
             // The rates were for this step: inputs now hold their end values.
             self.loads = sim.state().loads;
             self.rates = Loads::default();
@@ -350,38 +354,6 @@ impl Instance {
                 self.values[var.vr as usize] = Some(Value::Real(load_of(&self.loads, input)));
             }
         }
-    }
-
-    fn output(&mut self, output: Output) -> Outcome<f64> {
-        let sim = self.simulation()?;
-        Ok(match output {
-            Output::TipDeflection => sim.tip_deflection(),
-            Output::TipVelocity => sim.tip_velocity(),
-            Output::TipAcceleration => sim.tip_acceleration(),
-            Output::RootMoment => sim.root_loads().moment,
-            Output::RootShear => sim.root_loads().shear,
-            Output::RootStrain => sim.root_loads().strain,
-            Output::RelativeDeflection => sim.tip_deflection() / sim.boom().section.length,
-            Output::Modal(n) => sim.state().q.get(n).copied().unwrap_or(0.0),
-            Output::StripDeflection(i) => sim.strip_deflection(i),
-        })
-    }
-
-    fn derived(&mut self, derived: Derived) -> Outcome<f64> {
-        let boom = self.simulation()?.boom();
-        let sec = &boom.section;
-        Ok(match derived {
-            Derived::Diameter => sec.diameter,
-            Derived::MassPerLength => sec.mass_per_length,
-            Derived::Inertia => sec.inertia,
-            Derived::Rigidity => sec.rigidity,
-            Derived::TimeScale => sec.t0,
-            Derived::BladeFrequency => boom.n_omega_bar(),
-            Derived::Frequency(n) => {
-                let a = crate::modes::root(n + 1, boom.config.roots);
-                a * a / sec.t0 / std::f64::consts::TAU
-            }
-        })
     }
 
     /// ∂(unknowns)/∂(knowns) · seed: exact, as the outputs are linear in the inputs.
@@ -435,6 +407,9 @@ impl Instance {
 
     /// Restores a snapshot; a snapshot that does not fit changes nothing.
     pub fn restore(&mut self, snap: &Snapshot) -> Outcome {
+        if snap.boom.is_none() && matches!(snap.phase, Phase::StepComplete | Phase::Terminated) {
+            return refuse(format!("FMU state in {} has no boom state", snap.phase.name()));
+        }
         let sim = match &snap.boom {
             Some(state) => {
                 let mut sim = build(&snap.values, snap.start_time, &snap.loads)?;
@@ -474,6 +449,38 @@ fn build(values: &[Option<Value>], start: f64, loads: &Loads) -> Outcome<Simulat
     sim.set_time(start);
     sim.set_loads(loads);
     Ok(sim)
+}
+
+/// The value of an output now.
+fn output(sim: &Simulation, output: Output) -> f64 {
+    match output {
+        Output::TipDeflection => sim.tip_deflection(),
+        Output::TipVelocity => sim.tip_velocity(),
+        Output::TipAcceleration => sim.tip_acceleration(),
+        Output::RootMoment => sim.root_loads().moment,
+        Output::RootShear => sim.root_loads().shear,
+        Output::RootStrain => sim.root_loads().strain,
+        Output::RelativeDeflection => sim.tip_deflection() / sim.boom().section.length,
+        Output::Modal(n) => sim.state().q.get(n).copied().unwrap_or(0.0),
+        Output::StripDeflection(i) => sim.strip_deflection(i),
+    }
+}
+
+/// The value of a calculated parameter.
+fn derived(boom: &crate::boom::Boom, derived: Derived) -> f64 {
+    let sec = &boom.section;
+    match derived {
+        Derived::Diameter => sec.diameter,
+        Derived::MassPerLength => sec.mass_per_length,
+        Derived::Inertia => sec.inertia,
+        Derived::Rigidity => sec.rigidity,
+        Derived::TimeScale => sec.t0,
+        Derived::BladeFrequency => boom.n_omega_bar(),
+        Derived::Frequency(n) => {
+            let a = crate::modes::root(n + 1, boom.config.roots);
+            a * a / sec.t0 / std::f64::consts::TAU
+        }
+    }
 }
 
 /// Sets one load input; true when it was a strip load.
