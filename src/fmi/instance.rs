@@ -219,12 +219,16 @@ impl Instance {
 
     /// Reads variables of one kind, handing each to `put(index, value)`.
     pub fn get(&mut self, vrs: &[u32], kind: Kind, mut put: impl FnMut(usize, Value)) -> Outcome {
+        let computed = |vr: &u32| by_vr(*vr).is_some_and(|v| matches!(v.role, Role::Output(_) | Role::Calculated(_)));
+        if self.sim.is_none() && vrs.iter().any(computed) {
+            self.simulation()?;
+        }
         for (i, vr) in vrs.iter().enumerate() {
             let var = Self::variable(*vr, kind)?;
-            let value = match var.role {
-                Role::Parameter { .. } | Role::Input(_) => self.values[var.vr as usize].expect("stored"),
-                Role::Output(o) => Value::Real(output(self.simulation()?, o)),
-                Role::Calculated(d) => Value::Real(derived(self.simulation()?.boom(), d)),
+            let value = match (var.role, &self.sim) {
+                (Role::Output(o), Some(sim)) => Value::Real(output(sim, o)),
+                (Role::Calculated(d), Some(sim)) => Value::Real(derived(sim.boom(), d)),
+                _ => self.values[var.vr as usize].expect("parameters and inputs hold values"),
             };
             put(i, value);
         }
@@ -446,6 +450,15 @@ fn config(values: &[Option<Value>]) -> Outcome<BoomConfig> {
 /// A boom at rest at `start` under `loads`, from the parameter values.
 fn build(values: &[Option<Value>], start: f64, loads: &Loads) -> Outcome<Simulation> {
     let mut sim = Simulation::new(config(values)?).map_err(param_refusal)?;
+    // Finite parameters can still overflow the beam data (say L = 1e308).
+    let sec = &sim.boom().section;
+    let beam = [("D", sec.diameter), ("m_L", sec.mass_per_length), ("EI", sec.rigidity), ("t0", sec.t0)];
+    let frequencies = sim.boom().frequencies().into_iter().enumerate().map(|(n, f)| (n + 1, f));
+    for (name, x) in beam.into_iter().map(|(n, x)| (n.to_string(), x)).chain(frequencies.map(|(n, f)| (format!("f[{n}]"), f))) {
+        if !(x.is_finite() && x > 0.0) {
+            return refuse(format!("the parameters give {name} = {x}: out of range (check L, D1, D2, delta, delta_s, L_s, E, rho_b, m_c, gamma)"));
+        }
+    }
     sim.set_time(start);
     sim.set_loads(loads);
     Ok(sim)
