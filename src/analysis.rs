@@ -34,19 +34,47 @@ pub fn band_envelope(trace: &[f64], dt: f64, lo: f64, hi: f64) -> Vec<f64> {
     x.iter().map(|c| c.norm()).collect()
 }
 
+/// Modulation depth below which an envelope counts as steady.
+pub const MIN_MODULATION: f64 = 0.05;
+
+/// The envelope of the band carrier ± 25 %.
+fn carrier_envelope(trace: &[f64], dt: f64, carrier: f64) -> Vec<f64> {
+    band_envelope(trace, dt, 0.75 * carrier, 1.25 * carrier)
+}
+
+/// The middle 80 % of an envelope: the band filter rings at the record's ends.
+fn trimmed(env: &[f64]) -> &[f64] {
+    let cut = env.len() / 10;
+    &env[cut..env.len() - cut]
+}
+
+/// (max − min)/(max + min) of the envelope of the oscillation near `carrier`
+/// Hz: 0 for a steady amplitude, 1 for beats that pass through zero.
+pub fn modulation_depth(trace: &[f64], dt: f64, carrier: f64) -> f64 {
+    let env = carrier_envelope(trace, dt, carrier);
+    let (lo, hi) = trimmed(&env).iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &e| (lo.min(e), hi.max(e)));
+    if hi > 0.0 {
+        (hi - lo) / (hi + lo)
+    } else {
+        0.0
+    }
+}
+
 /// Period [s] of the amplitude modulation (beat) of the oscillation of
 /// `trace` near `carrier` Hz: the first strong autocorrelation maximum,
-/// after its first zero, of the envelope of the band carrier ± 25 %.
-/// None when the envelope has no repeating modulation within the trace.
+/// after its first zero, of the envelope of the band carrier ± 25 %
+/// (its middle 80 %).
+/// None when the envelope is steady (modulation depth below 5 %) or does not
+/// repeat within the trace.
 pub fn beat_period(trace: &[f64], dt: f64, carrier: f64) -> Option<f64> {
-    let env = band_envelope(trace, dt, 0.75 * carrier, 1.25 * carrier);
+    if !(modulation_depth(trace, dt, carrier) > MIN_MODULATION) {
+        return None; // a steady amplitude: no beat
+    }
+    let env = carrier_envelope(trace, dt, carrier);
+    let env = trimmed(&env);
     let mean = env.iter().sum::<f64>() / env.len().max(1) as f64;
     let centred: Vec<f64> = env.iter().map(|e| e - mean).collect();
-    let correlation = |lag: usize| -> f64 {
-        let n = centred.len() - lag;
-        centred[..n].iter().zip(&centred[lag..]).map(|(a, b)| a * b).sum::<f64>() / n as f64
-    };
-    let r: Vec<f64> = (0..centred.len() / 2).map(correlation).collect();
+    let r = autocorrelation(&centred);
     let first_zero = r.iter().position(|&c| c < 0.0)?;
     let best = r[first_zero..].iter().copied().fold(0.0, f64::max);
     // The first strong maximum: later ones are multiples of the period,
@@ -54,6 +82,20 @@ pub fn beat_period(trace: &[f64], dt: f64, carrier: f64) -> Option<f64> {
     (first_zero + 1..r.len().saturating_sub(1))
         .find(|&k| r[k] >= 0.5 * best && r[k] >= r[k - 1] && r[k] >= r[k + 1])
         .map(|lag| lag as f64 * dt)
+}
+
+/// Mean lagged products r[k] = Σ x_i x_{i+k} / (n − k) for lags k < n/2,
+/// by FFT of the zero-padded signal (Wiener–Khinchin): O(n log n).
+fn autocorrelation(x: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    let size = (2 * n).next_power_of_two();
+    let mut buf: Vec<Complex64> = x.iter().map(|&v| Complex64::new(v, 0.0)).collect();
+    buf.resize(size, Complex64::new(0.0, 0.0));
+    let mut planner = FftPlanner::new();
+    planner.plan_fft_forward(size).process(&mut buf);
+    buf.iter_mut().for_each(|c| *c = Complex64::new(c.norm_sqr(), 0.0));
+    planner.plan_fft_inverse(size).process(&mut buf);
+    (0..n / 2).map(|k| buf[k].re / (size * (n - k)) as f64).collect()
 }
 
 /// The `count` strongest frequencies [Hz] of `trace` (sampled every `dt` s),

@@ -1,0 +1,82 @@
+//! ns per communication step through the real C ABI of the built FMU
+//! binary (target/release/libtailboom.so, loaded with libloading): set F_z,
+//! fmi2DoStep, get tip.w, tip.w_ddot, root.M and root.strain.
+
+use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use libloading::{Library, Symbol};
+use std::ffi::{c_char, c_int, c_void, CString};
+use tailboom::fmi::variables::by_name;
+use tailboom::fmi::xml::guid;
+
+type Component = *mut c_void;
+type Instantiate =
+    unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const c_void, c_int, c_int) -> Component;
+type Plain = unsafe extern "C" fn(Component) -> c_int;
+type Setup = unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int;
+type Reals = unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> c_int;
+type Integers = unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int;
+type Step = unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int;
+type Free = unsafe extern "C" fn(Component);
+
+fn library() -> Library {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/target/release/libtailboom.so");
+    // SAFETY: our own FMU binary; its initialisers are Rust's.
+    unsafe { Library::new(path) }.expect("build it first: cargo build --release --lib")
+}
+
+fn vr(name: &str) -> u32 {
+    by_name(name).expect(name).vr
+}
+
+fn bench(c: &mut Criterion) {
+    let lib = library();
+    let callbacks = Box::new(fmi::fmi2::CallbackFunctions::default());
+    let mut group = c.benchmark_group("fmu_step");
+    for modes in [4, 10] {
+        // SAFETY: symbols of the FMI 2.0 C ABI with their standard signatures.
+        unsafe {
+            let instantiate: Symbol<Instantiate> = lib.get(b"fmi2Instantiate").unwrap();
+            let setup: Symbol<Setup> = lib.get(b"fmi2SetupExperiment").unwrap();
+            let enter: Symbol<Plain> = lib.get(b"fmi2EnterInitializationMode").unwrap();
+            let exit: Symbol<Plain> = lib.get(b"fmi2ExitInitializationMode").unwrap();
+            let set_int: Symbol<Integers> = lib.get(b"fmi2SetInteger").unwrap();
+            let set_real: Symbol<unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> c_int> =
+                lib.get(b"fmi2SetReal").unwrap();
+            let get_real: Symbol<Reals> = lib.get(b"fmi2GetReal").unwrap();
+            let step: Symbol<Step> = lib.get(b"fmi2DoStep").unwrap();
+            let free: Symbol<Free> = lib.get(b"fmi2FreeInstance").unwrap();
+            let (name, id) = (CString::new("bench").unwrap(), CString::new(guid()).unwrap());
+            let cb = &*callbacks as *const _ as *const c_void;
+            let inst = instantiate(name.as_ptr(), 1, id.as_ptr(), std::ptr::null(), cb, 0, 0);
+            assert!(!inst.is_null());
+            setup(inst, 0, 0.0, 0.0, 0, 0.0);
+            set_int(inst, &vr("nModes"), 1, &(modes as c_int));
+            enter(inst);
+            assert_eq!(exit(inst), 0);
+            let f_z = vr("F_z");
+            let outs = [vr("tip.w"), vr("tip.w_ddot"), vr("root.M"), vr("root.strain")];
+            let mut values = [0.0; 4];
+            let (h, mut t) = (1e-3, 0.0f64);
+            group.bench_with_input(BenchmarkId::new("set_step_get4", modes), &modes, |b, _| {
+                b.iter(|| {
+                    let force = 1e3 * t; // any changing load
+                    set_real(inst, &f_z, 1, &force);
+                    step(inst, t, h, 1);
+                    t += h;
+                    get_real(inst, outs.as_ptr(), 4, values.as_mut_ptr());
+                    black_box(values[0])
+                })
+            });
+            free(inst);
+        }
+    }
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(std::time::Duration::from_millis(500))
+        .measurement_time(std::time::Duration::from_secs(2));
+    targets = bench
+}
+criterion_main!(benches);

@@ -1,0 +1,162 @@
+//! `tailboom campbell`: where the rotor's excitation orders (1/rev, N/rev,
+//! 2N/rev) meet the boom's natural frequencies, against rotor frequency or γ.
+
+use crate::beam::{crossings, natural_frequency, roots_name, section};
+use crate::paper::VARIANT_GAMMA;
+use crate::plot::{self, Line, Panel, SeriesLabelPosition, PALETTE};
+use crate::{BeamArgs, OutArgs};
+use anyhow::{bail, Result};
+use clap::{Args, ValueEnum};
+use plotters::style::RGBColor;
+use tailboom::{RotorLoad, MAX_MODES};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum Versus {
+    /// x axis: main-rotor frequency [Hz], at the boom of --variant/--gamma
+    Rotor,
+    /// x axis: γ, at the rotor frequency --rotor-f
+    Gamma,
+}
+
+#[derive(Args, Debug)]
+pub struct CampbellArgs {
+    /// What to plot the natural frequencies against
+    #[arg(long, value_enum, default_value_t = Versus::Rotor)]
+    versus: Versus,
+    #[command(flatten)]
+    beam: BeamArgs,
+    /// Modes shown, 1…10
+    #[arg(long, default_value_t = 4)]
+    modes: usize,
+    /// Number of blades N
+    #[arg(long, default_value_t = RotorLoad::default().blades)]
+    blades: u32,
+    /// Rotor frequency range [Hz] for --versus rotor
+    #[arg(long, default_value_t = 3.0)]
+    f_min: f64,
+    #[arg(long, default_value_t = 9.0)]
+    f_max: f64,
+    /// Rotor frequency [Hz] for --versus gamma
+    #[arg(long, default_value_t = RotorLoad::default().frequency)]
+    rotor_f: f64,
+    /// γ range for --versus gamma
+    #[arg(long, default_value_t = -0.25, allow_negative_numbers = true)]
+    gamma_min: f64,
+    #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
+    gamma_max: f64,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+/// An excitation order: `multiple` × the rotor frequency, drawn dashed.
+struct Order {
+    multiple: f64,
+    name: String,
+    color: RGBColor,
+}
+
+pub fn run(args: &CampbellArgs) -> Result<()> {
+    if !(1..=MAX_MODES).contains(&args.modes) {
+        bail!("--modes {}: 1…{MAX_MODES}", args.modes);
+    }
+    let n = args.blades;
+    let orders = [
+        Order { multiple: 1.0, name: "1/rev".into(), color: RGBColor(40, 40, 40) },
+        Order { multiple: f64::from(n), name: format!("N/rev ({n}/rev)"), color: PALETTE[4] },
+        Order { multiple: f64::from(2 * n), name: format!("2N/rev ({}/rev)", 2 * n), color: PALETTE[5] },
+    ];
+    let roots = args.beam.roots();
+    let (x_range, x_label) = match args.versus {
+        Versus::Rotor => ((args.f_min, args.f_max), "rotor frequency [Hz]"),
+        Versus::Gamma => ((args.gamma_min, args.gamma_max), "γ (equivalent-diameter parameter) [–]"),
+    };
+    if x_range.0.is_nan() || x_range.1.is_nan() || x_range.0 >= x_range.1 {
+        bail!("empty range {} … {}", x_range.0, x_range.1);
+    }
+    let gamma = args.beam.gamma()?;
+    section(gamma)?;
+    section(x_range.0)?;
+    // f_n and the excitation k·f_rotor as functions of the x axis.
+    let f_mode = |mode: usize, x: f64| -> f64 {
+        let g = if args.versus == Versus::Gamma { x } else { gamma };
+        section(g).map_or(f64::NAN, |s| natural_frequency(&s, mode, roots))
+    };
+    let f_order = |o: &Order, x: f64| o.multiple * if args.versus == Versus::Rotor { x } else { args.rotor_f };
+
+    let setting = match args.versus {
+        Versus::Rotor => format!("{}, {}", args.beam.label()?, roots_name(roots)),
+        Versus::Gamma => format!("rotor {} Hz, {}", args.rotor_f, roots_name(roots)),
+    };
+    println!("Campbell diagram, {setting}: crossings k·f_rotor = f_n (bisection)");
+    let mut markers = Vec::new();
+    for o in &orders {
+        for mode in 1..=args.modes {
+            for x in crossings(x_range.0, x_range.1, |x| f_order(o, x) - f_mode(mode, x)) {
+                let f = f_mode(mode, x);
+                markers.push((x, f));
+                match args.versus {
+                    Versus::Rotor => println!("  {:<14} = f{mode} = {f:8.3} Hz at rotor frequency {x:.4} Hz", o.name),
+                    Versus::Gamma => {
+                        let d = section(x)?.diameter;
+                        let near = VARIANT_GAMMA.iter().position(|&g| (g - x).abs() < 2e-3);
+                        let note =
+                            near.map_or(String::new(), |i| format!("  ← variant {} (γ = {})", i + 1, VARIANT_GAMMA[i]));
+                        println!("  {:<14} = f{mode} = {f:8.3} Hz at γ = {x:.5} (D = {d:.4} m){note}", o.name);
+                    }
+                }
+            }
+        }
+    }
+    if markers.is_empty() {
+        println!("  none in {} … {}", x_range.0, x_range.1);
+    }
+
+    let xs: Vec<f64> = (0..=200).map(|i| x_range.0 + (x_range.1 - x_range.0) * i as f64 / 200.0).collect();
+    let mut lines: Vec<Line> = (1..=args.modes)
+        .map(|mode| Line {
+            label: format!("f{mode}"),
+            points: xs.iter().map(|&x| (x, f_mode(mode, x))).collect(),
+            color: PALETTE[[0, 1, 2, 3, 6, 7, 8, 9][(mode - 1) % 8]], // 4 and 5 are the orders'
+            dashed: false,
+        })
+        .collect();
+    lines.extend(orders.iter().map(|o| Line {
+        label: o.name.clone(),
+        points: xs.iter().map(|&x| (x, f_order(o, x))).collect(),
+        color: o.color,
+        dashed: true,
+    }));
+    let (lo, hi) = lines
+        .iter()
+        .flat_map(|l| l.points.iter().map(|p| p.1))
+        .fold((f64::INFINITY, 0.0_f64), |(l, h), f| (l.min(f), h.max(f)));
+    // headroom above for the legend (a third of the log height)
+    let y = 0.8 * lo..hi * (hi / lo).powf(0.4);
+    let operating = RotorLoad::default().frequency;
+    if args.versus == Versus::Rotor && (x_range.0..=x_range.1).contains(&operating) {
+        lines.push(Line {
+            label: format!("paper's rotor, {operating} Hz"),
+            points: vec![(operating, y.start), (operating, y.end)],
+            color: RGBColor(170, 170, 170),
+            dashed: false,
+        });
+    }
+    std::fs::create_dir_all(&args.out.out)?;
+    let path = args.out.out.join("campbell.png");
+    let area = plot::canvas(&path, (1300, 900))?;
+    let panel = Panel {
+        title: format!("Campbell diagram: boom natural frequencies and rotor orders ({setting})"),
+        x_label: x_label.into(),
+        y_label: "frequency [Hz] (log scale)".into(),
+        x: x_range.0..x_range.1,
+        y,
+        lines,
+        markers,
+        legend: Some(SeriesLabelPosition::UpperLeft),
+        log_y: true,
+    };
+    plot::draw(&area, &panel, 20)?;
+    plot::save(&area, &path)?;
+    println!("wrote {}", path.display());
+    Ok(())
+}

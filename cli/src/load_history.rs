@@ -1,0 +1,85 @@
+//! A measured or computed load history (`--load CSV`): a time column and any
+//! of the FMU's load inputs, linearly interpolated between the rows.
+
+use anyhow::{bail, Context, Result};
+use std::path::Path;
+
+/// The FMU inputs a history may drive.
+fn is_load_input(name: &str) -> bool {
+    if name == "F_z" || name == "F_tip_z" {
+        return true;
+    }
+    let strip = name.strip_prefix("q_z[").and_then(|s| s.strip_suffix(']'));
+    strip.and_then(|i| i.parse::<usize>().ok()).is_some_and(|i| (1..=tailboom::STRIPS).contains(&i))
+}
+
+pub struct LoadHistory {
+    columns: Vec<String>,
+    time: Vec<f64>,
+    /// rows[k][j]: column j at time[k].
+    rows: Vec<Vec<f64>>,
+}
+
+impl LoadHistory {
+    pub fn read(path: &Path) -> Result<LoadHistory> {
+        let mut reader = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .from_path(path)
+            .with_context(|| format!("opening load history {}", path.display()))?;
+        let header: Vec<String> = reader.headers()?.iter().map(str::to_string).collect();
+        let time_col = header.iter().position(|h| matches!(h.as_str(), "time" | "time_s" | "t"));
+        let Some(time_col) = time_col else {
+            bail!("{}: no time column (name it time, time_s or t); header is {header:?}", path.display());
+        };
+        let mut load_cols = Vec::new();
+        for (j, name) in header.iter().enumerate().filter(|&(j, _)| j != time_col) {
+            if !is_load_input(name) {
+                bail!("{}: column {name:?} is not a load input (F_z, F_tip_z, q_z[1]…q_z[20])", path.display());
+            }
+            load_cols.push(j);
+        }
+        if load_cols.is_empty() {
+            bail!("{}: no load columns (F_z, F_tip_z, q_z[1]…q_z[20])", path.display());
+        }
+        let (mut time, mut rows) = (Vec::new(), Vec::new());
+        for (line, record) in reader.records().enumerate() {
+            let record = record?;
+            let number = |j: usize| -> Result<f64> {
+                let field = record.get(j).unwrap_or("");
+                let v: f64 =
+                    field.parse().with_context(|| format!("{}: row {}: {field:?}", path.display(), line + 2))?;
+                Ok(v)
+            };
+            let t = number(time_col)?;
+            if time.last().is_some_and(|&prev| t <= prev) {
+                bail!("{}: row {}: time {t} does not increase", path.display(), line + 2);
+            }
+            time.push(t);
+            rows.push(load_cols.iter().map(|&j| number(j)).collect::<Result<Vec<_>>>()?);
+        }
+        if time.is_empty() {
+            bail!("{}: no data rows", path.display());
+        }
+        let columns = load_cols.iter().map(|&j| header[j].clone()).collect();
+        Ok(LoadHistory { columns, time, rows })
+    }
+
+    /// FMU input names, in the order [`sample`](Self::sample) fills.
+    pub fn columns(&self) -> &[String] {
+        &self.columns
+    }
+
+    /// The loads at `t`, linear between rows, held at the ends.
+    pub fn sample(&self, t: f64, out: &mut [f64]) {
+        let k = self.time.partition_point(|&tk| tk <= t);
+        if k == 0 || k == self.time.len() {
+            out.copy_from_slice(&self.rows[k.saturating_sub(1)]);
+            return;
+        }
+        let (t0, t1) = (self.time[k - 1], self.time[k]);
+        let w = (t - t0) / (t1 - t0);
+        for (o, (a, b)) in out.iter_mut().zip(self.rows[k - 1].iter().zip(&self.rows[k])) {
+            *o = a + w * (b - a);
+        }
+    }
+}

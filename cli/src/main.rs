@@ -1,0 +1,82 @@
+//! `tailboom`: runs the packed TailBoom.fmu as an FMI 2.0 co-simulation
+//! master and reproduces the paper's Table 3, Fig. 12 and Fig. 14.
+
+mod beam;
+mod campbell;
+mod load_history;
+mod master;
+mod modes;
+mod paper;
+mod plot;
+mod progress;
+mod simulate;
+mod table3;
+mod variants;
+
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+#[derive(Parser)]
+#[command(
+    name = "tailboom",
+    version,
+    about = "Helicopter tail-boom vibrations: the TailBoom FMU and the paper's results"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run one case through TailBoom.fmu; write simulate.csv and simulate.png.
+    Simulate(simulate::SimulateArgs),
+    /// Table 3 recomputed from the section formulas, beside the paper's rows.
+    Table3(table3::Table3Args),
+    /// Natural frequencies (exact and paper roots) and the mode shapes of Fig. 12.
+    Modes(modes::ModesArgs),
+    /// Campbell diagram: natural frequencies against rotor frequency or γ.
+    Campbell(campbell::CampbellArgs),
+    /// All seven variants through the FMU (Fig. 14): amplitudes and beat periods.
+    Variants(variants::VariantsArgs),
+}
+
+/// Which equivalent boom: a Table 3 variant or any γ, and which ā_n.
+#[derive(Args, Clone, Debug)]
+pub struct BeamArgs {
+    /// Table 3 variant 1…7 (γ = 0.224, 0, −0.02914, −0.0374 resonant, −0.04484, −0.06502, −0.225)
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u8).range(1..=7))]
+    pub variant: u8,
+    /// Equivalent-diameter parameter γ; overrides --variant
+    #[arg(long, allow_negative_numbers = true)]
+    pub gamma: Option<f64>,
+    /// Exact roots of cos a·cosh a = −1 instead of the paper's rounded ā_n
+    #[arg(long)]
+    pub exact_roots: bool,
+}
+
+/// Where results go.
+#[derive(Args, Clone, Debug)]
+pub struct OutArgs {
+    /// Output directory
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+}
+
+fn main() -> std::process::ExitCode {
+    let result = match Cli::parse().command {
+        Command::Simulate(args) => simulate::run(&args),
+        Command::Table3(args) => table3::run(&args),
+        Command::Modes(args) => modes::run(&args),
+        Command::Campbell(args) => campbell::run(&args),
+        Command::Variants(args) => variants::run(&args),
+    };
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            // the whole cause chain on one line, no backtrace: these are user errors
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}

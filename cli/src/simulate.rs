@@ -1,0 +1,188 @@
+//! `tailboom simulate`: one case through TailBoom.fmu, written as CSV and a
+//! two-panel PNG, with the paper's way of reading the trace as a summary.
+
+use crate::load_history::LoadHistory;
+use crate::master::{Fmu, Setup, Trace};
+use crate::plot::{self, Line, Panel, PALETTE};
+use crate::progress::Progress;
+use crate::{beam, BeamArgs, OutArgs};
+use anyhow::{Context, Result};
+use clap::Args;
+use std::path::{Path, PathBuf};
+use tailboom::{analysis, BoomConfig, RotorLoad};
+
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub beam: BeamArgs,
+    #[command(flatten)]
+    pub run: RunArgs,
+    /// Load history CSV: a time column (time, time_s or t) and F_z, F_tip_z and/or q_z[1]…q_z[20]
+    /// columns [N, N/m], linearly interpolated; turns the built-in rotor load off unless --rotor
+    #[arg(long, value_name = "CSV")]
+    pub load: Option<PathBuf>,
+    /// Keep the built-in rotor load on together with --load
+    #[arg(long)]
+    pub rotor: bool,
+    #[command(flatten)]
+    pub out: OutArgs,
+}
+
+/// Options shared by every command that runs the FMU.
+#[derive(Args, Clone, Debug)]
+pub struct RunArgs {
+    /// Free-stream dynamic pressure q∞ [Pa] (DESIGN §5: q∞·S_F = 2790.7 N gives the paper's amplitudes)
+    #[arg(long, default_value_t = RotorLoad::default().dynamic_pressure)]
+    pub q_inf: f64,
+    /// Fuselage reference area S_F [m²]
+    #[arg(long, default_value_t = RotorLoad::default().fuselage_area)]
+    pub s_f: f64,
+    /// Modal damping ratio ζ (the paper has none)
+    #[arg(long, default_value_t = 0.0)]
+    pub zeta: f64,
+    /// Modes kept, 1…10 (the paper uses 4)
+    #[arg(long, default_value_t = BoomConfig::default().modes as i32)]
+    pub modes: i32,
+    /// Main-rotor frequency [Hz]
+    #[arg(long, default_value_t = RotorLoad::default().frequency)]
+    pub rotor_f: f64,
+    /// Simulated time [s]
+    #[arg(long, default_value_t = 10.0)]
+    pub duration: f64,
+    /// Communication step [s] (default: 1° of rotor azimuth, 1/(360·rotor.f))
+    #[arg(long)]
+    pub step: Option<f64>,
+    /// TailBoom.fmu to drive [default: target/fmu/TailBoom.fmu, packed with fmu-build if missing]
+    #[arg(long)]
+    pub fmu: Option<PathBuf>,
+}
+
+impl RunArgs {
+    pub fn setup(&self, beam: &BeamArgs, rotor: bool) -> Result<Setup> {
+        let step = match self.step {
+            Some(h) => h,
+            None if self.rotor_f > 0.0 => 1.0 / (360.0 * self.rotor_f),
+            None => anyhow::bail!("--rotor-f 0 has no azimuth step: give --step"),
+        };
+        Ok(Setup {
+            gamma: beam.gamma()?,
+            paper_roots: !beam.exact_roots,
+            rotor,
+            q_inf: self.q_inf,
+            s_f: self.s_f,
+            zeta: self.zeta,
+            modes: self.modes,
+            rotor_f: self.rotor_f,
+            duration: self.duration,
+            step,
+        })
+    }
+
+    pub fn open_fmu(&self) -> Result<Fmu> {
+        match &self.fmu {
+            Some(path) => Fmu::open(path, false),
+            None => Fmu::open(Path::new("target/fmu/TailBoom.fmu"), true),
+        }
+    }
+}
+
+pub fn run(args: &SimulateArgs) -> Result<()> {
+    let loads = args.load.as_deref().map(LoadHistory::read).transpose()?;
+    let setup = args.run.setup(&args.beam, loads.is_none() || args.rotor)?;
+    let fmu = args.run.open_fmu()?;
+    let trace = fmu.run(&setup, loads.as_ref(), &mut Progress::new("simulate"))?;
+
+    std::fs::create_dir_all(&args.out.out).with_context(|| format!("creating {}", args.out.out.display()))?;
+    let csv_path = args.out.out.join("simulate.csv");
+    write_csv(&trace, &csv_path)?;
+    let title = format!(
+        "TailBoom.fmu: {}, {}, {} modes{}",
+        args.beam.label()?,
+        beam::roots_name(args.beam.roots()),
+        setup.modes,
+        match (&args.load, setup.rotor) {
+            (Some(_), true) => ", load history + rotor",
+            (Some(_), false) => ", load history",
+            (None, _) => ", paper rotor load",
+        }
+    );
+    let png_path = args.out.out.join("simulate.png");
+    plot_trace(&trace, &title, &png_path)?;
+    summary(&trace, &title);
+    println!("wrote {}\nwrote {}", csv_path.display(), png_path.display());
+    Ok(())
+}
+
+fn write_csv(trace: &Trace, path: &Path) -> Result<()> {
+    let mut w = csv::Writer::from_path(path).with_context(|| format!("writing {}", path.display()))?;
+    w.write_record(["time_s", "tip_w_mm", "tip_acc_m_s2", "root_M_Nm", "root_strain_ue", "tip_rel_deflection"])?;
+    for k in 0..trace.time.len() {
+        w.write_record([
+            trace.time[k].to_string(),
+            (1e3 * trace.tip_w[k]).to_string(),
+            trace.tip_acc[k].to_string(),
+            trace.root_m[k].to_string(),
+            (1e6 * trace.root_strain[k]).to_string(),
+            trace.rel_deflection[k].to_string(),
+        ])?;
+    }
+    w.flush().with_context(|| format!("writing {}", path.display()))
+}
+
+fn plot_trace(trace: &Trace, title: &str, path: &Path) -> Result<()> {
+    let root = plot::canvas(path, (1400, 1000))?;
+    let root = root.titled(title, ("sans-serif", 28)).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let (top, bottom) = root.split_vertically(490);
+    let x = 0.0..*trace.time.last().unwrap_or(&1.0);
+    let series = |values: &[f64], scale: f64| -> Vec<(f64, f64)> {
+        trace.time.iter().zip(values).map(|(&t, &v)| (t, scale * v)).collect()
+    };
+    let tip = series(&trace.tip_w, 1e3);
+    let strain = series(&trace.root_strain, 1e6);
+    let panel = |title: &str, y_label: &str, points: Vec<(f64, f64)>, color| Panel {
+        title: title.into(),
+        x_label: "time [s]".into(),
+        y_label: y_label.into(),
+        x: x.clone(),
+        y: plot::padded(points.iter().map(|p| p.1)),
+        lines: vec![Line { label: String::new(), points, color, dashed: false }],
+        markers: Vec::new(),
+        legend: None,
+        log_y: false,
+    };
+    plot::draw(&top, &panel("Tip deflection w(L, t)", "tip deflection [mm]", tip, PALETTE[0]), 18)?;
+    let strain_panel = panel("Root strain, bottom fibre (tension +)", "root strain [µε]", strain, PALETTE[1]);
+    plot::draw(&bottom, &strain_panel, 18)?;
+    plot::save(&root, path)
+}
+
+fn summary(trace: &Trace, title: &str) {
+    let mm = |m: f64| 1e3 * m;
+    let peak = trace.tip_w.iter().fold(0.0_f64, |a, w| a.max(w.abs()));
+    let p2p = analysis::peak_to_peak(&trace.tip_w);
+    println!("{title}");
+    println!("  natural frequencies f[n] from the FMU: {}", hz_list(&trace.frequencies));
+    println!("  NΩ̄ = {:.4}", trace.n_omega_bar);
+    println!("  peak |tip deflection|   {:.4} mm", mm(peak));
+    println!("  peak-to-peak            {:.4} mm (amplitude = half of it: {:.4} mm)", mm(p2p), mm(0.5 * p2p));
+    // The paper's "microstrain": peak-to-peak tip deflection over L.
+    let relative = analysis::peak_to_peak(&trace.rel_deflection);
+    println!("  relative deviation      {:.1}e-6 peak to peak (w(L)/L, the paper's \"microstrain\")", 1e6 * relative);
+    let strain = trace.root_strain.iter().fold(0.0_f64, |a, e| a.max(e.abs()));
+    let moment = trace.root_m.iter().fold(0.0_f64, |a, m| a.max(m.abs()));
+    println!("  peak |root strain|      {:.3} µε, peak |root M| {:.2} N·m", 1e6 * strain, moment);
+    let dominant = analysis::dominant_frequencies(&trace.tip_w, trace.step, 3);
+    println!("  dominant frequencies    {}", hz_list(&dominant));
+    let Some(&f2) = trace.frequencies.get(1) else {
+        println!("  beat period             needs f[2]: run with --modes 2 or more");
+        return;
+    };
+    match trace.beat_period(f2) {
+        Some(beat) => println!("  beat period             {beat:.3} s (envelope of the band around f[2] = {f2:.2} Hz)"),
+        None => println!("  beat period             none (steady or non-repeating amplitude around f[2] = {f2:.2} Hz)"),
+    }
+}
+
+pub fn hz_list(f: &[f64]) -> String {
+    f.iter().map(|f| format!("{f:.2}")).collect::<Vec<_>>().join(", ") + " Hz"
+}

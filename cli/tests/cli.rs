@@ -1,0 +1,82 @@
+//! The built `tailboom` command, run as a user runs it: checks the numbers it
+//! prints and writes against the paper (and the model's known values), not
+//! just its exit code.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+/// Runs in the workspace root, where the default target/fmu/TailBoom.fmu
+/// lives (the CLI packs it first if it is missing).
+fn tailboom(args: &[&str]) -> String {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let out =
+        Command::new(env!("CARGO_BIN_EXE_tailboom")).args(args).current_dir(root).output().expect("running tailboom");
+    let stdout = String::from_utf8(out.stdout).expect("utf-8 output");
+    assert!(out.status.success(), "tailboom {args:?} failed:\n{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
+    stdout
+}
+
+fn out_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tailboom-cli-test-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The numbers on a line (a leading sign and decimals included).
+fn numbers(line: &str) -> Vec<f64> {
+    line.split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-')).filter_map(|w| w.parse().ok()).collect()
+}
+
+fn row<'a>(text: &'a str, starts: &str) -> &'a str {
+    text.lines().find(|l| l.trim_start().starts_with(starts)).unwrap_or_else(|| panic!("no line {starts:?} in\n{text}"))
+}
+
+#[test]
+fn table3_recomputes_the_paper_rows() {
+    let text = tailboom(&["table3"]);
+    // var, γ, D ours, D paper, m_L ours, m_L paper, NΩ̄ ours, NΩ̄ paper
+    let v2 = numbers(row(&text, "2 "));
+    assert_eq!(v2.len(), 8, "{v2:?}");
+    assert!((v2[2] - 0.446).abs() < 5e-4 && (v2[4] - 38.78).abs() < 5e-3 && (v2[6] - 10.52).abs() < 5e-3, "{v2:?}");
+    assert_eq!(&v2[3..8].iter().step_by(2).copied().collect::<Vec<_>>(), &[0.446, 38.78, 10.52]);
+    // variant 1: the printed 9.07 is flagged; the formulas give 8.24
+    let v1 = row(&text, "1 ");
+    assert!((numbers(v1)[6] - 8.24).abs() < 5e-3 && v1.contains('≠'), "{v1}");
+    assert!(!row(&text, "3 ").contains('≠'));
+}
+
+#[test]
+fn simulate_variant_3_beats_at_two_seconds_with_half_a_millimetre() {
+    let dir = out_dir("simulate");
+    let text = tailboom(&["simulate", "--variant", "3", "--duration", "8", "--out", dir.to_str().unwrap()]);
+    let mut csv = csv::Reader::from_path(dir.join("simulate.csv")).unwrap();
+    let header: Vec<String> = csv.headers().unwrap().iter().map(String::from).collect();
+    assert_eq!(header, ["time_s", "tip_w_mm", "tip_acc_m_s2", "root_M_Nm", "root_strain_ue", "tip_rel_deflection"]);
+    let rows: Vec<Vec<f64>> = csv.records().map(|r| r.unwrap().iter().map(|v| v.parse().unwrap()).collect()).collect();
+    let last_time = rows.last().unwrap()[0];
+    assert!((last_time - 8.0).abs() < 1e-3, "ends at {last_time} s");
+    let peak = rows.iter().map(|r| r[1].abs()).fold(0.0, f64::max);
+    assert!((peak - 0.5).abs() <= 0.1, "peak |tip| {peak} mm, paper ≈ 0.5 mm");
+    // the summary reads the same trace
+    let printed_peak = numbers(row(&text, "peak |tip deflection|"))[0];
+    assert!((printed_peak - peak).abs() < 1e-3, "{printed_peak} vs CSV {peak}");
+    let beat = numbers(row(&text, "beat period"))[0];
+    assert!((beat - 1.97).abs() <= 0.06 * 1.97, "beat {beat} s; the model gives 1.97 s (paper 2.016 s)");
+    assert!(std::fs::metadata(dir.join("simulate.png")).unwrap().len() > 10_000);
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn campbell_versus_gamma_finds_the_variant_4_resonance() {
+    let dir = out_dir("campbell");
+    let text = tailboom(&["campbell", "--versus", "gamma", "--out", dir.to_str().unwrap()]);
+    let line = text
+        .lines()
+        .find(|l| l.contains("2N/rev") && l.contains("f2"))
+        .unwrap_or_else(|| panic!("no 2N/rev = f2 crossing in\n{text}"));
+    let gamma: f64 = line.split("γ = ").nth(1).and_then(|s| s.split_whitespace().next()).unwrap().parse().unwrap();
+    assert!((gamma + 0.0375).abs() < 1e-3, "2NΩ = ω2 at γ = {gamma}; paper's resonant row is γ ≈ -0.0374");
+    assert!(line.contains("variant 4"), "{line}");
+    assert!(dir.join("campbell.png").exists());
+    std::fs::remove_dir_all(dir).ok();
+}
