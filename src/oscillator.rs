@@ -20,8 +20,9 @@ pub struct Oscillator {
 #[derive(Clone, Debug, PartialEq)]
 pub struct StepCoefficients {
     pub h: f64,
-    /// Homogeneous transition [[Φ11, Φ12], [Φ21, Φ22]] of (x, ẋ).
-    pub phi: [[f64; 2]; 2],
+    /// Homogeneous transition minus identity, Φ − I, of (x, ẋ): kept apart
+    /// from the 1 on the diagonal so that small steps keep full precision.
+    pub phi_minus_identity: [[f64; 2]; 2],
     /// (x, ẋ) response to a unit force held over the step.
     pub hold: [f64; 2],
     /// (x, ẋ) response to a unit-rate ramp f = τ over the step.
@@ -46,12 +47,16 @@ impl Oscillator {
         // ∫₀ʰ g(u) du and ∫₀ʰ g(u)(h − u) du
         let g0 = h * phi1(z).im / wd;
         let g1 = h * h * phi2(z).im / wd;
-        StepCoefficients {
-            h,
-            phi: [[e * c + sigma * g, g], [-w2 * g, e * c - sigma * g]],
-            hold: [g0, g],
-            ramp: [g1, g0],
+        // e^{−σh} cos ω_d h − 1 without cancellation
+        let half = (0.5 * wd * h).sin();
+        let ec_m1 = (lam.re * h).exp_m1() * c - 2.0 * half * half;
+        let mut phi = [[ec_m1 + sigma * g, g], [-w2 * g, ec_m1 - sigma * g]];
+        if self.zeta == 0.0 {
+            // Undamped, det Φ = (1 + ec_m1)² − Φ12 Φ21 must be 1: a rounding
+            // error in it, repeated every step, makes the energy drift.
+            phi[1][0] = ec_m1 * (2.0 + ec_m1) / g;
         }
+        StepCoefficients { h, phi_minus_identity: phi, hold: [g0, g], ramp: [g1, g0] }
     }
 
     /// (x, ẋ) response over a step of `h` to the force Re(e^{iΩτ}) with τ the

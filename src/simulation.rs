@@ -20,6 +20,9 @@ pub struct BoomState {
     /// External loads at `time`, and their rates (first-order hold).
     pub loads: Loads,
     pub rates: Loads,
+    /// Rounding carried by the compensated sum of the step sizes that made
+    /// `time`: part of the state, so that a restored run repeats bit for bit.
+    pub time_carry: f64,
 }
 
 /// Coefficients of one step size, for every mode.
@@ -45,8 +48,6 @@ pub struct Simulation {
     rotor_mean: Vec<f64>,
     /// Whether any load rate is non-zero (first-order hold active).
     ramping: bool,
-    /// Rounding carried by the compensated sum of the step sizes.
-    time_carry: f64,
     cache: Option<StepCache>,
     /// Resultant force and root moment of the strip loads alone.
     strip_resultant: (f64, f64),
@@ -89,7 +90,6 @@ impl Simulation {
             phasors: Vec::new(),
             rotor_mean,
             ramping: false,
-            time_carry: 0.0,
             cache: None,
             strip_resultant: (0.0, 0.0),
             now: RefCell::new(Now { accel: vec![0.0; n], ..Now::default() }),
@@ -127,7 +127,6 @@ impl Simulation {
             ));
         }
         self.state = state;
-        self.time_carry = 0.0;
         self.force.update(&self.boom.modes, None, &self.state.loads);
         self.force_rate.update(&self.boom.modes, None, &self.state.rates);
         self.ramping = self.state.rates != Loads::default();
@@ -142,7 +141,7 @@ impl Simulation {
     pub fn set_time(&mut self, time: f64) {
         if time != self.state.time {
             self.state.time = time;
-            self.time_carry = 0.0;
+            self.state.time_carry = 0.0;
             if !self.phasors.is_empty() {
                 self.update_phasors();
                 self.stale.set(true);
@@ -280,8 +279,9 @@ impl Simulation {
         for (n, (((c, &f), &f1), &mean)) in per_mode.enumerate() {
             let f0 = f + mean;
             let (x, v) = (state.q[n], state.q_dot[n]);
-            let mut x1 = c.phi[0][0] * x + c.phi[0][1] * v + c.hold[0] * f0 + c.ramp[0] * f1;
-            let mut v1 = c.phi[1][0] * x + c.phi[1][1] * v + c.hold[1] * f0 + c.ramp[1] * f1;
+            let d = &c.phi_minus_identity;
+            let mut x1 = x + (d[0][0] * x + d[0][1] * v) + c.hold[0] * f0 + c.ramp[0] * f1;
+            let mut v1 = v + (d[1][0] * x + d[1][1] * v) + c.hold[1] * f0 + c.ramp[1] * f1;
             if harmonics > 0 {
                 let responses = &cache.rotor[n * harmonics..(n + 1) * harmonics];
                 for (z, [dx, dv]) in rotor_phasors.iter().zip(responses) {
@@ -294,14 +294,15 @@ impl Simulation {
         }
         // Compensated (Kahan) sum: the rotor phase N Ω t must not drift
         // with the rounding of thousands of step sizes.
-        let increment = h - self.time_carry;
+        let increment = h - state.time_carry;
         let time = state.time + increment;
-        self.time_carry = (time - state.time) - increment;
+        state.time_carry = (time - state.time) - increment;
         state.time = time;
         if self.ramping {
-            state.loads = state.loads.advanced(&state.rates, h);
-            self.force.advance(&self.force_rate, h);
-            self.update_strip_resultant();
+            // Project the advanced loads afresh rather than accumulate
+            // modal forces: the state alone then determines them.
+            let loads = state.loads.advanced(&state.rates, h);
+            self.set_loads(&loads);
         }
         if harmonics > 0 {
             self.update_phasors();
@@ -426,13 +427,6 @@ impl ModalLoad {
     fn update_points(&mut self, modes: &[Mode], total: f64, tip: f64) {
         for ((f, m), s) in self.modal.iter_mut().zip(modes).zip(&self.strips) {
             *f = m.per_total * total + m.per_tip * tip + s;
-        }
-    }
-
-    /// Follows the loads along their rates for `dt`.
-    fn advance(&mut self, rate: &ModalLoad, dt: f64) {
-        for (f, r) in self.modal.iter_mut().zip(&rate.modal).chain(self.strips.iter_mut().zip(&rate.strips)) {
-            *f += r * dt;
         }
     }
 }

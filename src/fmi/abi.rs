@@ -9,8 +9,10 @@ use super::instance::{refuse, Instance, Outcome, Phase, Status};
 use super::snapshot::Snapshot;
 use super::variables::{Kind, Value};
 use super::xml::{guid, model_hash};
+use std::collections::BTreeMap;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::{Mutex, MutexGuard};
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;
@@ -41,7 +43,6 @@ const FATAL: fmi2Status = Status::Fatal as fmi2Status;
 const CO_SIMULATION: c_int = 1;
 /// Tags our heap objects so that a foreign or stale pointer is refused.
 const INSTANCE_TAG: u64 = 0x5441_494c_424f_4f4d; // "TAILBOOM"
-const STATE_TAG: u64 = 0x5441_494c_5354_4154; // "TAILSTAT"
 
 /// What an fmi2Component points to.
 struct Component {
@@ -49,10 +50,54 @@ struct Component {
     instance: Instance,
 }
 
-/// What an fmi2FMUstate points to.
-struct FmuState {
-    tag: u64,
-    snapshot: Snapshot,
+/// The FMU states handed out, each with the component that made it: a state
+/// pointer is only dereferenced once found here, and only under the lock (a
+/// state may be restored into any instance of this FMU, from any thread).
+/// Freeing an instance frees the states it made.
+static STATES: Mutex<BTreeMap<usize, usize>> = Mutex::new(BTreeMap::new());
+
+fn states() -> MutexGuard<'static, BTreeMap<usize, usize>> {
+    STATES.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// A new state made by `owner`.
+fn add_state(owner: fmi2Component, snapshot: Snapshot) -> fmi2FMUstate {
+    let p = Box::into_raw(Box::new(snapshot));
+    states().insert(p as usize, owner as usize);
+    p as fmi2FMUstate
+}
+
+/// Runs `f` on the live state `p`, holding the registry lock.
+fn with_state<R>(p: fmi2FMUstate, f: impl FnOnce(&mut Snapshot) -> Outcome<R>) -> Outcome<R> {
+    let registry = states();
+    if p.is_null() {
+        return refuse("FMU state is NULL");
+    }
+    if !registry.contains_key(&(p as usize)) {
+        return refuse(format!("{p:?} is not a live FMU state of this FMU"));
+    }
+    // SAFETY: registered by `add_state`, not yet freed, and the lock is held.
+    f(unsafe { &mut *(p as *mut Snapshot) })
+}
+
+fn free_state(p: fmi2FMUstate) -> Outcome {
+    if states().remove(&(p as usize)).is_none() {
+        return refuse(format!("{p:?} is not a live FMU state of this FMU"));
+    }
+    // SAFETY: allocated by `add_state`, now unregistered: freed exactly once.
+    drop(unsafe { Box::from_raw(p as *mut Snapshot) });
+    Ok(())
+}
+
+/// Frees the states `owner` made and the master did not free.
+fn free_states_of(owner: fmi2Component) {
+    let mut registry = states();
+    let owned: Vec<usize> = registry.iter().filter(|(_, o)| **o == owner as usize).map(|(p, _)| *p).collect();
+    for p in owned {
+        registry.remove(&p);
+        // SAFETY: allocated by `add_state`, now unregistered.
+        drop(unsafe { Box::from_raw(p as *mut Snapshot) });
+    }
 }
 
 /// A C string for the logger: interior NULs become '?'.
@@ -186,6 +231,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     let status = guarded(c, Call::FreeInstance, |_| Ok(()));
     if status == OK {
+        free_states_of(c);
         // SAFETY: `guarded` verified this is a live Component of ours.
         let mut component = unsafe { Box::from_raw(c as *mut Component) };
         component.tag = 0; // a second free is refused by the tag check
@@ -376,51 +422,37 @@ fn no_strings(vr: *const u32, n: usize) -> Outcome {
     }
 }
 
-/// The FmuState behind `state`, if it is one of ours.
-unsafe fn fmu_state<'a>(state: fmi2FMUstate) -> Outcome<&'a mut FmuState> {
-    // SAFETY: a non-null state is one we returned (FMI contract); the tag check refuses others.
-    match unsafe { (state as *mut FmuState).as_mut() } {
-        Some(s) if s.tag == STATE_TAG => Ok(s),
-        Some(_) => refuse("FMU state pointer is not a TailBoom state"),
-        None => refuse("FMU state is NULL"),
-    }
-}
-
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     guarded(c, Call::GetFmuState, |inst| {
-        if state.is_null() {
-            return refuse("FMUstate argument is NULL");
-        }
-        // SAFETY: checked non-null; the master owns the slot.
-        let slot = unsafe { &mut *state };
+        // SAFETY: NULL is checked; the master owns the slot.
+        let Some(slot) = (unsafe { state.as_mut() }) else { return refuse("FMUstate argument is NULL") };
         if slot.is_null() {
-            *slot = Box::into_raw(Box::new(FmuState { tag: STATE_TAG, snapshot: inst.snapshot() })) as fmi2FMUstate;
+            *slot = add_state(c, inst.snapshot());
+            Ok(())
         } else {
-            unsafe { fmu_state(*slot) }?.snapshot = inst.snapshot();
+            with_state(*slot, |s| Ok(*s = inst.snapshot()))
         }
-        Ok(())
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    guarded(c, Call::SetFmuState, |inst| inst.restore(&unsafe { fmu_state(state) }?.snapshot))
+    guarded(c, Call::SetFmuState, |inst| with_state(state, |s| inst.restore(s)))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     guarded(c, Call::FreeFmuState, |_| {
         // SAFETY: NULL is checked; the master owns the slot.
-        let Some(slot) = (unsafe { state.as_mut() }) else { return Ok(()) };
-        if slot.is_null() {
-            return Ok(());
+        match unsafe { state.as_mut() } {
+            Some(slot) if !slot.is_null() => {
+                free_state(*slot)?;
+                *slot = std::ptr::null_mut();
+                Ok(())
+            }
+            _ => Ok(()), // freeing nothing is allowed
         }
-        unsafe { fmu_state(*slot) }?.tag = 0;
-        // SAFETY: verified to be a live FmuState we allocated.
-        drop(unsafe { Box::from_raw(*slot as *mut FmuState) });
-        *slot = std::ptr::null_mut();
-        Ok(())
     })
 }
 
@@ -431,7 +463,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> fmi2Status {
     guarded(c, Call::SerializedFmuStateSize, |_| {
-        let bytes = unsafe { fmu_state(state) }?.snapshot.to_bytes(model_hash());
+        let bytes = with_state(state, |s| Ok(s.to_bytes(model_hash())))?;
         // SAFETY: NULL is checked.
         match unsafe { size.as_mut() } {
             Some(s) => Ok(*s = bytes.len()),
@@ -448,7 +480,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     guarded(c, Call::SerializeFmuState, |_| {
-        let bytes = unsafe { fmu_state(state) }?.snapshot.to_bytes(model_hash());
+        let bytes = with_state(state, |s| Ok(s.to_bytes(model_hash())))?;
         if size < bytes.len() {
             return refuse(format!("buffer of {size} bytes is too small for the {}-byte state", bytes.len()));
         }
@@ -469,15 +501,11 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     guarded(c, Call::DeserializeFmuState, |_| {
         // SAFETY: the master provides `size` readable bytes.
         let bytes = unsafe { slice(bytes as *const u8, size, "serializedState") }?;
-        if state.is_null() {
-            return refuse("FMUstate argument is NULL");
-        }
+        // SAFETY: NULL is checked; the master owns the slot.
+        let Some(slot) = (unsafe { state.as_mut() }) else { return refuse("FMUstate argument is NULL") };
         let snapshot = Snapshot::from_bytes(bytes, model_hash()).or_else(|e| refuse(e))?;
-        // SAFETY: checked non-null; the master owns the slot.
-        let slot = unsafe { &mut *state };
-        match unsafe { fmu_state(*slot) } {
-            Ok(existing) => existing.snapshot = snapshot,
-            Err(_) => *slot = Box::into_raw(Box::new(FmuState { tag: STATE_TAG, snapshot })) as fmi2FMUstate,
+        if with_state(*slot, |existing| Ok(*existing = snapshot.clone())).is_err() {
+            *slot = add_state(c, snapshot);
         }
         Ok(())
     })
@@ -558,11 +586,12 @@ const TERMINATED: c_int = 3;
 /// pending step; what can be answered is answered.
 fn status_query<T>(
     c: fmi2Component,
+    call: Call,
     kind: c_int,
     out: *mut T,
     answer: impl FnOnce(&mut Instance, c_int) -> Option<T>,
 ) -> fmi2Status {
-    guarded(c, Call::GetStatus, |inst| {
+    guarded(c, call, |inst| {
         // SAFETY: NULL is checked.
         let Some(out) = (unsafe { out.as_mut() }) else { return refuse("value is NULL") };
         match answer(inst, kind) {
@@ -574,25 +603,27 @@ fn status_query<T>(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, kind: c_int, value: *mut fmi2Status) -> fmi2Status {
-    status_query(c, kind, value, |_, k| (k == DO_STEP_STATUS).then_some(OK))
+    status_query(c, Call::GetStatus, kind, value, |_, k| (k == DO_STEP_STATUS).then_some(OK))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: c_int, value: *mut fmi2Real) -> fmi2Status {
-    status_query(c, kind, value, |inst, k| (k == LAST_SUCCESSFUL_TIME).then(|| inst.time()))
+    status_query(c, Call::GetRealStatus, kind, value, |inst, k| (k == LAST_SUCCESSFUL_TIME).then(|| inst.time()))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, kind: c_int, value: *mut fmi2Integer) -> fmi2Status {
-    status_query(c, kind, value, |_, _| None)
+    status_query(c, Call::GetIntegerStatus, kind, value, |_, _| None)
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: c_int, value: *mut fmi2Boolean) -> fmi2Status {
-    status_query(c, kind, value, |inst, k| (k == TERMINATED).then_some(c_int::from(inst.phase() == Phase::Terminated)))
+    status_query(c, Call::GetBooleanStatus, kind, value, |inst, k| {
+        (k == TERMINATED).then_some(c_int::from(inst.phase() == Phase::Terminated))
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, kind: c_int, value: *mut fmi2String) -> fmi2Status {
-    status_query(c, kind, value, |_, _| None)
+    status_query(c, Call::GetStringStatus, kind, value, |_, _| None)
 }

@@ -33,6 +33,10 @@ pub enum Call {
     DoStep,
     CancelStep,
     GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
 }
 
 const ANY_BUT_FATAL: &[Phase] = &[Instantiated, Initialization, StepComplete, Terminated];
@@ -57,7 +61,12 @@ impl Call {
             | SerializedFmuStateSize
             | SerializeFmuState
             | DeserializeFmuState => ANY_BUT_FATAL,
-            GetRealOutputDerivatives | GetStatus => &[StepComplete, Terminated],
+            GetRealOutputDerivatives
+            | GetStatus
+            | GetRealStatus
+            | GetIntegerStatus
+            | GetBooleanStatus
+            | GetStringStatus => &[StepComplete, Terminated],
             // steps never stay in progress: there is nothing to cancel
             CancelStep => &[],
         }

@@ -212,7 +212,7 @@ impl Instance {
     fn variable(vr: u32, kind: Kind) -> Outcome<&'static Variable> {
         match by_vr(vr) {
             Some(v) if v.kind == kind => Ok(v),
-            Some(v) => refuse(format!("value reference {vr} is {} ({:?}), not a {kind:?}", v.name, v.kind)),
+            Some(v) => refuse(format!("value reference {vr} is {}, of type {:?}, not {kind:?}", v.name, v.kind)),
             None => refuse(format!("unknown value reference {vr}")),
         }
     }
@@ -230,6 +230,14 @@ impl Instance {
                 (Role::Calculated(d), Some(sim)) => Value::Real(derived(sim.boom(), d)),
                 _ => self.values[var.vr as usize].expect("parameters and inputs hold values"),
             };
+            if let Value::Real(x) = value {
+                if !x.is_finite() {
+                    return refuse(format!(
+                        "{} = {x}: the model overflowed (parameters or inputs out of range)",
+                        var.name
+                    ));
+                }
+            }
             put(i, value);
         }
         Ok(())
@@ -281,7 +289,7 @@ impl Instance {
         }
         match var.role {
             Role::Output(_) | Role::Calculated(_) => {
-                refuse(format!("{name} is a {} and cannot be set", var.causality()))
+                refuse(format!("{name} has causality {} and cannot be set", var.causality()))
             }
             Role::Input(_) => Ok(false),
             Role::Parameter { tunable, .. } => match self.phase {
@@ -341,6 +349,15 @@ impl Instance {
         }
         sim.set_time(time);
         sim.step(h);
+        let state = sim.state();
+        let loads = state.loads.strips.iter().chain([&state.loads.total, &state.loads.tip]);
+        if !state.q.iter().chain(&state.q_dot).chain(loads).all(|x| x.is_finite()) {
+            // Nothing to roll back to: as FMI says, restore a state or reset.
+            return refuse(format!(
+                "the step from {time} s by {h} s overflowed (parameters or inputs out of range); \
+                 restore an FMU state or reset"
+            ));
+        }
         if sim.is_ramping() {
             // The rates were for this step: inputs now hold their end values.
             self.loads = sim.state().loads;
@@ -454,7 +471,9 @@ fn build(values: &[Option<Value>], start: f64, loads: &Loads) -> Outcome<Simulat
     let sec = &sim.boom().section;
     let beam = [("D", sec.diameter), ("m_L", sec.mass_per_length), ("EI", sec.rigidity), ("t0", sec.t0)];
     let frequencies = sim.boom().frequencies().into_iter().enumerate().map(|(n, f)| (n + 1, f));
-    for (name, x) in beam.into_iter().map(|(n, x)| (n.to_string(), x)).chain(frequencies.map(|(n, f)| (format!("f[{n}]"), f))) {
+    for (name, x) in
+        beam.into_iter().map(|(n, x)| (n.to_string(), x)).chain(frequencies.map(|(n, f)| (format!("f[{n}]"), f)))
+    {
         if !(x.is_finite() && x > 0.0) {
             return refuse(format!("the parameters give {name} = {x}: out of range (check L, D1, D2, delta, delta_s, L_s, E, rho_b, m_c, gamma)"));
         }

@@ -10,7 +10,7 @@ use crate::simulation::BoomState;
 use sha2::{Digest, Sha256};
 
 const MAGIC: &[u8; 8] = b"TAILBOOM";
-const VERSION: u32 = 1;
+const VERSION: u32 = 2;
 const HEADER: usize = 8 + 4 + 8 + 8 + 8;
 
 /// Everything an instance needs to continue from a point.
@@ -52,6 +52,7 @@ impl Snapshot {
         p.push(u8::from(self.boom.is_some()));
         if let Some(b) = &self.boom {
             put(&mut p, b.time);
+            put(&mut p, b.time_carry);
             p.extend((b.q.len() as u32).to_le_bytes());
             b.q.iter().chain(&b.q_dot).for_each(|x| put(&mut p, *x));
             put_loads(&mut p, &b.loads);
@@ -182,12 +183,13 @@ impl<'a> Reader<'a> {
 
     fn boom_state(&mut self) -> Result<BoomState, String> {
         let time = self.finite()?;
+        let time_carry = self.finite()?;
         let n = self.u32()? as usize;
         if !(1..=MAX_MODES).contains(&n) {
             return Err(format!("FMU state has {n} modes"));
         }
         let q = (0..n).map(|_| self.finite()).collect::<Result<Vec<_>, _>>()?;
         let q_dot = (0..n).map(|_| self.finite()).collect::<Result<Vec<_>, _>>()?;
-        Ok(BoomState { time, q, q_dot, loads: self.loads()?, rates: self.loads()? })
+        Ok(BoomState { time, time_carry, q, q_dot, loads: self.loads()?, rates: self.loads()? })
     }
 }
