@@ -619,43 +619,6 @@ fn c_functions(call: Call) -> &'static [&'static str] {
     }
 }
 
-const CALLS: [Call; 31] = {
-    use Call::*;
-    [
-        SetDebugLogging,
-        SetupExperiment,
-        EnterInitializationMode,
-        ExitInitializationMode,
-        Terminate,
-        Reset,
-        FreeInstance,
-        GetReal,
-        GetInteger,
-        GetBoolean,
-        GetString,
-        SetReal,
-        SetInteger,
-        SetBoolean,
-        SetString,
-        GetFmuState,
-        SetFmuState,
-        FreeFmuState,
-        SerializedFmuStateSize,
-        SerializeFmuState,
-        DeserializeFmuState,
-        GetDirectionalDerivative,
-        SetRealInputDerivatives,
-        GetRealOutputDerivatives,
-        DoStep,
-        CancelStep,
-        GetStatus,
-        GetRealStatus,
-        GetIntegerStatus,
-        GetBooleanStatus,
-        GetStringStatus,
-    ]
-};
-
 /// The phases a master can bring an instance to (Fatal needs an internal failure).
 const PHASES: [Phase; 4] = [Phase::Instantiated, Phase::Initialization, Phase::StepComplete, Phase::Terminated];
 
@@ -741,7 +704,7 @@ fn probes() -> Vec<Probe> {
     let mut p = Vec::new();
     instantiate_probes(&mut p);
     // Every fmi2 function in every phase where the state machine forbids it.
-    for call in CALLS {
+    for call in Call::ALL {
         for phase in PHASES {
             if !call.allowed().contains(&phase) {
                 for f in c_functions(call) {
@@ -843,7 +806,7 @@ fn instantiate_probes(p: &mut Vec<Probe>) {
     p.push(probe("instance/null-component-everywhere", |ctx| {
         let dummy = ctx.instance("dummy")?;
         let null_inst = Inst { ctx, c: null_mut(), name: "null".into() };
-        for call in CALLS.iter().filter(|c| **c != Call::FreeInstance) {
+        for call in Call::ALL.iter().filter(|c| **c != Call::FreeInstance) {
             for f in c_functions(*call) {
                 status_is(&format!("{f}(NULL)"), invoke(&null_inst, f, 0.0), ERROR)?;
             }

@@ -44,6 +44,44 @@ const READABLE: &[Phase] = &[Initialization, StepComplete, Terminated];
 const WRITABLE: &[Phase] = &[Instantiated, Initialization, StepComplete];
 
 impl Call {
+    /// Every call, for tests that probe them all.
+    pub const ALL: [Call; 31] = {
+        use Call::*;
+        [
+            SetDebugLogging,
+            SetupExperiment,
+            EnterInitializationMode,
+            ExitInitializationMode,
+            Terminate,
+            Reset,
+            FreeInstance,
+            GetReal,
+            GetInteger,
+            GetBoolean,
+            GetString,
+            SetReal,
+            SetInteger,
+            SetBoolean,
+            SetString,
+            GetFmuState,
+            SetFmuState,
+            FreeFmuState,
+            SerializedFmuStateSize,
+            SerializeFmuState,
+            DeserializeFmuState,
+            GetDirectionalDerivative,
+            SetRealInputDerivatives,
+            GetRealOutputDerivatives,
+            DoStep,
+            CancelStep,
+            GetStatus,
+            GetRealStatus,
+            GetIntegerStatus,
+            GetBooleanStatus,
+            GetStringStatus,
+        ]
+    };
+
     /// The phases in which the call is legal (FMI 2.0, section 4.2.4).
     pub fn allowed(self) -> &'static [Phase] {
         use Call::*;
