@@ -145,6 +145,20 @@ impl RotorLoad {
         }
     }
 
+    /// The load at time `t` on a boom of `length`: its total [N] and its
+    /// average over each of the 20 strips [N/m] (the half-sine shape
+    /// integrated exactly over each strip).
+    pub fn on_strips(&self, length: f64, t: f64) -> (f64, [f64; STRIPS]) {
+        let total = self.force_scale() * self.time_factor(t);
+        let width = 1.0 / STRIPS as f64;
+        // (1/L)(1/Δx̄) ∫ ½π sin(πx̄) dx̄ over the strip
+        let strip = |i: usize| {
+            let (a, b) = (i as f64 * width, (i + 1) as f64 * width);
+            total / length * ((PI * a).cos() - (PI * b).cos()) / (2.0 * width)
+        };
+        (total, std::array::from_fn(strip))
+    }
+
     /// The time factor g(t) evaluated directly from eq. (2).
     pub fn time_factor(&self, t: f64) -> f64 {
         let theta = self.phase + f64::from(self.blades) * self.angular_speed() * t;

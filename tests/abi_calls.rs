@@ -1111,17 +1111,17 @@ fn directional_derivatives_are_checked() {
 #[test]
 fn consistent_checksum_but_inconsistent_state_is_refused() {
     use tailboom::fmi::instance::Phase;
+    use tailboom::fmi::model::TAIL_BOOM;
     use tailboom::fmi::snapshot::Snapshot;
-    use tailboom::fmi::xml::model_hash;
     // A well-formed state whose content does not fit together: step mode
     // without a boom (as a buggy or hostile tool could write it).
     let fmu = Fmu::new("crafted-state");
     let bytes = fmu.state_bytes();
-    let mut snap = Snapshot::from_bytes(&bytes, model_hash()).expect("our own bytes parse");
+    let mut snap = Snapshot::from_bytes(&bytes, &TAIL_BOOM).expect("our own bytes parse");
     assert!(snap.boom.is_none());
     for phase in [Phase::StepComplete, Phase::Terminated] {
         snap.phase = phase;
-        let crafted = snap.to_bytes(model_hash());
+        let crafted = snap.to_bytes(&TAIL_BOOM);
         let mut s: fmi2FMUstate = null_mut();
         let deserialized = fmu.deserialize(crafted.as_ptr(), crafted.len(), &mut s);
         let restored = if deserialized == OK { unsafe { fmi2SetFMUstate(fmu.c, s) } } else { deserialized };

@@ -33,9 +33,10 @@ use std::time::Instant;
 use tailboom::fmi::abi::*;
 use tailboom::fmi::calls::Call;
 use tailboom::fmi::instance::Phase;
+use tailboom::fmi::model::TAIL_BOOM;
 use tailboom::fmi::snapshot::Snapshot;
 use tailboom::fmi::variables::{by_name, by_vr, table, Kind, Role, Value};
-use tailboom::fmi::xml::{guid, model_hash};
+use tailboom::fmi::xml::guid;
 use tailboom::{BoomConfig, Simulation};
 
 const OK: fmi2Status = 0;
@@ -438,7 +439,7 @@ impl<'a> Harness<'a> {
     /// the boom is built on demand (at rest, from the parameters), so
     /// whether it exists yet is not part of the state.
     fn semantic(bytes: &[u8]) -> Checked<Snapshot> {
-        let mut snap = Snapshot::from_bytes(bytes, model_hash()).map_err(TestCaseError::fail)?;
+        let mut snap = Snapshot::from_bytes(bytes, &TAIL_BOOM).map_err(TestCaseError::fail)?;
         if matches!(snap.phase, Phase::Instantiated | Phase::Initialization) {
             snap.boom = None;
         }
@@ -448,7 +449,7 @@ impl<'a> Harness<'a> {
     /// The serialized state agrees with the model.
     fn check_state(&mut self) -> Checked {
         let bytes = self.state_bytes()?;
-        let snap = Snapshot::from_bytes(&bytes, model_hash()).map_err(TestCaseError::fail)?;
+        let snap = Snapshot::from_bytes(&bytes, &TAIL_BOOM).map_err(TestCaseError::fail)?;
         let m = &self.model;
         ensure!(snap.phase == m.phase, "phase {:?}, model {:?}", snap.phase, m.phase);
         ensure!(snap.values == m.values, "values differ from the model:\n{:?}\n{:?}", snap.values, m.values);

@@ -18,6 +18,15 @@ fn committed_description_is_current() {
 }
 
 #[test]
+fn committed_rotor_load_description_is_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/RotorLoad.xml");
+    let committed = std::fs::read_to_string(path).expect("modelDescription/RotorLoad.xml is committed");
+    let rotor = &tailboom::fmi::model::ROTOR_LOAD;
+    assert!(committed == rotor.description_xml(), "RotorLoad.xml is stale: run fmu-build --update-description");
+    assert_ne!(rotor.guid(), guid(), "the two models have their own GUIDs");
+}
+
+#[test]
 fn guid_is_the_hash_of_the_description() {
     let blank = model_description().replace(guid(), "");
     let digest = Sha256::digest(blank.as_bytes());

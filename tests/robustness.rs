@@ -1447,7 +1447,8 @@ fn state_probes(p: &mut Vec<Probe>) {
         use tailboom::fmi::snapshot::Snapshot;
         let inst = ctx.instance("state-crafted")?;
         let bytes = inst.state_bytes()?;
-        let model = u64::from_le_bytes(bytes[12..20].try_into().unwrap());
+        let model = &tailboom::fmi::model::TAIL_BOOM;
+        check(bytes[12..20] == model.hash().to_le_bytes(), "the packed FMU is this model version")?;
         let mut snap = Snapshot::from_bytes(&bytes, model).map_err(|e| format!("our own bytes: {e}"))?;
         for phase in [Phase::StepComplete, Phase::Terminated] {
             snap.phase = phase;

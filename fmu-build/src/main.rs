@@ -1,14 +1,15 @@
 //! `cargo run --release -p fmu-build`: builds the TailBoom cdylib in release
 //! mode, checks that it exports every FMI 2.0 Co-Simulation function, and
-//! packs target/fmu/TailBoom.fmu. With `--update-description` it also
-//! rewrites the committed modelDescription/modelDescription.xml.
+//! packs target/fmu/TailBoom.fmu and target/fmu/RotorLoad.fmu (the same
+//! library, which serves both models). With `--update-description` it also
+//! rewrites the committed descriptions in modelDescription/.
 
 use anyhow::{bail, Context, Result};
 use object::{Object, ObjectSymbol};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use tailboom::fmi::xml::{model_description, MODEL_IDENTIFIER};
+use tailboom::fmi::model::{Model, MODELS};
 
 /// Every function of the FMI 2.0 common and Co-Simulation interfaces.
 const REQUIRED: &[&str] = &[
@@ -51,16 +52,28 @@ const REQUIRED: &[&str] = &[
 fn main() -> Result<()> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().context("workspace root")?.to_path_buf();
     if std::env::args().any(|a| a == "--update-description") {
-        let path = root.join("modelDescription/modelDescription.xml");
-        std::fs::create_dir_all(path.parent().expect("has a parent"))?;
-        std::fs::write(&path, model_description())?;
-        println!("wrote {}", path.display());
+        for model in MODELS {
+            let path = root.join(committed_description(model));
+            std::fs::create_dir_all(path.parent().expect("has a parent"))?;
+            std::fs::write(&path, model.description_xml())?;
+            println!("wrote {}", path.display());
+        }
     }
     let library = build_library(&root)?;
     check_exports(&library)?;
-    let fmu = pack(&root, &library)?;
-    println!("packed {}", fmu.display());
+    for model in MODELS {
+        let fmu = pack(&root, &library, model)?;
+        println!("packed {}", fmu.display());
+    }
     Ok(())
+}
+
+/// Where a model's description is committed, relative to the workspace.
+fn committed_description(model: &Model) -> String {
+    match model.identifier {
+        "TailBoom" => "modelDescription/modelDescription.xml".into(),
+        other => format!("modelDescription/{other}.xml"),
+    }
 }
 
 fn build_library(root: &Path) -> Result<PathBuf> {
@@ -90,15 +103,16 @@ fn check_exports(library: &Path) -> Result<()> {
     Ok(())
 }
 
-fn pack(root: &Path, library: &Path) -> Result<PathBuf> {
+fn pack(root: &Path, library: &Path, model: &Model) -> Result<PathBuf> {
+    let id = model.identifier;
     let dir = root.join("target/fmu");
     std::fs::create_dir_all(&dir)?;
-    let path = dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
+    let path = dir.join(format!("{id}.fmu"));
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     zip.start_file("modelDescription.xml", options)?;
-    zip.write_all(model_description().as_bytes())?;
-    zip.start_file(format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), options.unix_permissions(0o755))?;
+    zip.write_all(model.description_xml().as_bytes())?;
+    zip.start_file(format!("binaries/linux64/{id}.so"), options.unix_permissions(0o755))?;
     zip.write_all(&std::fs::read(library)?)?;
     zip.finish()?;
     Ok(path)

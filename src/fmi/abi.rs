@@ -6,9 +6,9 @@
 
 use super::calls::Call;
 use super::instance::{refuse, Instance, Outcome, Phase, Status};
+use super::model::{MODELS, TAIL_BOOM};
 use super::snapshot::Snapshot;
 use super::variables::{Kind, Value};
-use super::xml::{guid, model_hash};
 use std::collections::BTreeMap;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -203,17 +203,19 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 logger(env, c_name.as_ptr(), status as fmi2Status, category.as_ptr(), c"%s".as_ptr(), message.as_ptr())
             };
         });
-        let inst = Instance::new(name.clone().unwrap_or_default(), sink, logging_on != 0);
+        // SAFETY: NUL-terminated when non-null.
+        let given = (!fmu_guid.is_null()).then(|| unsafe { CStr::from_ptr(fmu_guid) }.to_string_lossy().into_owned());
+        let model = given.as_deref().and_then(|g| MODELS.into_iter().find(|m| m.guid() == g));
+        let inst = Instance::new(name.clone().unwrap_or_default(), model.unwrap_or(&TAIL_BOOM), sink, logging_on != 0);
         let problem = if name.is_none() {
             Some("instanceName is NULL".to_string())
         } else if fmu_type != CO_SIMULATION {
-            Some(format!("fmuType {fmu_type}: TailBoom is a Co-Simulation FMU only (fmi2CoSimulation = 1)"))
-        } else if fmu_guid.is_null() {
-            Some("fmuGUID is NULL".to_string())
+            Some(format!("fmuType {fmu_type}: this is a Co-Simulation FMU only (fmi2CoSimulation = 1)"))
+        } else if let Some(given) = given.as_ref().filter(|_| model.is_none()) {
+            let known: Vec<String> = MODELS.iter().map(|m| format!("{} {}", m.identifier, m.guid())).collect();
+            Some(format!("fmuGUID {given} does not match this FMU ({})", known.join(", ")))
         } else {
-            // SAFETY: NUL-terminated, checked non-null.
-            let given = unsafe { CStr::from_ptr(fmu_guid) }.to_string_lossy();
-            (given != guid()).then(|| format!("fmuGUID {given} does not match this FMU's {}", guid()))
+            given.is_none().then(|| "fmuGUID is NULL".to_string())
         };
         if let Some(problem) = problem {
             inst.log(Status::Error, &format!("fmi2Instantiate: {problem}"));
@@ -462,8 +464,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guarded(c, Call::SerializedFmuStateSize, |_| {
-        let bytes = with_state(state, |s| Ok(s.to_bytes(model_hash())))?;
+    guarded(c, Call::SerializedFmuStateSize, |inst| {
+        let bytes = with_state(state, |s| Ok(s.to_bytes(inst.model())))?;
         // SAFETY: NULL is checked.
         match unsafe { size.as_mut() } {
             Some(s) => Ok(*s = bytes.len()),
@@ -479,8 +481,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     out: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guarded(c, Call::SerializeFmuState, |_| {
-        let bytes = with_state(state, |s| Ok(s.to_bytes(model_hash())))?;
+    guarded(c, Call::SerializeFmuState, |inst| {
+        let bytes = with_state(state, |s| Ok(s.to_bytes(inst.model())))?;
         if size < bytes.len() {
             return refuse(format!("buffer of {size} bytes is too small for the {}-byte state", bytes.len()));
         }
@@ -498,12 +500,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guarded(c, Call::DeserializeFmuState, |_| {
+    guarded(c, Call::DeserializeFmuState, |inst| {
         // SAFETY: the master provides `size` readable bytes.
         let bytes = unsafe { slice(bytes as *const u8, size, "serializedState") }?;
         // SAFETY: NULL is checked; the master owns the slot.
         let Some(slot) = (unsafe { state.as_mut() }) else { return refuse("FMUstate argument is NULL") };
-        let snapshot = Snapshot::from_bytes(bytes, model_hash()).or_else(|e| refuse(e))?;
+        let snapshot = Snapshot::from_bytes(bytes, inst.model()).or_else(|e| refuse(e))?;
         if with_state(*slot, |existing| Ok(*existing = snapshot.clone())).is_err() {
             *slot = add_state(c, snapshot);
         }

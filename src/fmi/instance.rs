@@ -2,8 +2,9 @@
 //! holds the variable values, runs the state machine's transitions and
 //! delegates the physics to [`Simulation`]. The C ABI only guards and translates.
 
+use super::model::Model;
 use super::snapshot::Snapshot;
-use super::variables::{by_vr, table, Derived, Input, Kind, Output, Role, Value, Variable};
+use super::variables::{Derived, Input, Kind, Output, Role, Value, Variable};
 use crate::boom::{BoomConfig, MAX_MODES};
 use crate::load::Loads;
 use crate::simulation::Simulation;
@@ -78,6 +79,7 @@ pub type LogSink = Box<dyn Fn(Status, &str, &str)>;
 
 pub struct Instance {
     pub name: String,
+    model: &'static Model,
     phase: Phase,
     log: LogSink,
     logging_on: bool,
@@ -92,9 +94,10 @@ pub struct Instance {
 }
 
 impl Instance {
-    pub fn new(name: String, log: LogSink, logging_on: bool) -> Instance {
+    pub fn new(name: String, model: &'static Model, log: LogSink, logging_on: bool) -> Instance {
         let mut inst = Instance {
             name,
+            model,
             phase: Phase::Instantiated,
             log,
             logging_on,
@@ -107,6 +110,10 @@ impl Instance {
         };
         inst.reset();
         inst
+    }
+
+    pub fn model(&self) -> &'static Model {
+        self.model
     }
 
     pub fn phase(&self) -> Phase {
@@ -191,7 +198,7 @@ impl Instance {
 
     /// Back to the freshly instantiated state with start values.
     pub fn reset(&mut self) {
-        self.values = table().iter().map(|v| if v.start.is_some() { v.start } else { None }).collect();
+        self.values = self.model.table().iter().map(|v| if v.start.is_some() { v.start } else { None }).collect();
         self.loads = Loads::default();
         self.rates = Loads::default();
         self.start_time = 0.0;
@@ -202,15 +209,15 @@ impl Instance {
     /// The simulation, built from the current parameters when needed.
     fn simulation(&mut self) -> Outcome<&mut Simulation> {
         if self.sim.is_none() {
-            let mut sim = build(&self.values, self.start_time, &self.loads)?;
+            let mut sim = build(self.model, &self.values, self.start_time, &self.loads)?;
             sim.set_load_rates(&self.rates);
             self.sim = Some(sim);
         }
         Ok(self.sim.as_mut().expect("just built"))
     }
 
-    fn variable(vr: u32, kind: Kind) -> Outcome<&'static Variable> {
-        match by_vr(vr) {
+    fn variable(&self, vr: u32, kind: Kind) -> Outcome<&'static Variable> {
+        match self.model.by_vr(vr) {
             Some(v) if v.kind == kind => Ok(v),
             Some(v) => refuse(format!("value reference {vr} is {}, of type {:?}, not {kind:?}", v.name, v.kind)),
             None => refuse(format!("unknown value reference {vr}")),
@@ -219,12 +226,13 @@ impl Instance {
 
     /// Reads variables of one kind, handing each to `put(index, value)`.
     pub fn get(&mut self, vrs: &[u32], kind: Kind, mut put: impl FnMut(usize, Value)) -> Outcome {
-        let computed = |vr: &u32| by_vr(*vr).is_some_and(|v| matches!(v.role, Role::Output(_) | Role::Calculated(_)));
+        let computed =
+            |vr: &u32| self.model.by_vr(*vr).is_some_and(|v| matches!(v.role, Role::Output(_) | Role::Calculated(_)));
         if self.sim.is_none() && vrs.iter().any(computed) {
             self.simulation()?;
         }
         for (i, vr) in vrs.iter().enumerate() {
-            let var = Self::variable(*vr, kind)?;
+            let var = self.variable(*vr, kind)?;
             let value = match (var.role, &self.sim) {
                 (Role::Output(o), Some(sim)) => Value::Real(output(sim, o)),
                 (Role::Calculated(d), Some(sim)) => Value::Real(derived(sim.boom(), d)),
@@ -248,14 +256,14 @@ impl Instance {
     pub fn set(&mut self, vrs: &[u32], values: &[Value]) -> Outcome {
         let mut retune = false;
         for (vr, value) in vrs.iter().zip(values) {
-            let var = Self::variable(*vr, value.kind())?;
+            let var = self.variable(*vr, value.kind())?;
             retune |= self.check_settable(var, *value)?;
         }
         let before = retune.then(|| (vrs.iter().map(|vr| self.values[*vr as usize]).collect::<Vec<_>>(), self.loads));
         let mut strips_changed = false;
         for (vr, value) in vrs.iter().zip(values) {
             self.values[*vr as usize] = Some(*value);
-            match by_vr(*vr).expect("checked").role {
+            match self.model.by_vr(*vr).expect("checked").role {
                 Role::Input(input) => strips_changed |= set_load(&mut self.loads, input, value.as_f64()),
                 _ if self.phase != Phase::StepComplete => self.sim = None,
                 _ => {}
@@ -304,7 +312,7 @@ impl Instance {
 
     /// Applies tunable parameters in step mode, keeping the boom's motion.
     fn retune(&mut self) -> Outcome {
-        let config = config(&self.values)?;
+        let config = config(self.model, &self.values)?;
         let sim = self.sim.as_mut().expect("step mode has a simulation");
         sim.reconfigure(config).map_err(param_refusal)
     }
@@ -312,7 +320,7 @@ impl Instance {
     /// fmi2SetRealInputDerivatives: order 1 only; the rates hold for the next step.
     pub fn set_input_rates(&mut self, vrs: &[u32], orders: &[i32], rates: &[f64]) -> Outcome {
         for ((vr, order), rate) in vrs.iter().zip(orders).zip(rates) {
-            let var = Self::variable(*vr, Kind::Real)?;
+            let var = self.variable(*vr, Kind::Real)?;
             if !matches!(var.role, Role::Input(_)) {
                 return refuse(format!("{} is not an input: no input derivative", var.name));
             }
@@ -327,7 +335,7 @@ impl Instance {
             }
         }
         for (vr, rate) in vrs.iter().zip(rates) {
-            if let Some(Role::Input(input)) = by_vr(*vr).map(|v| v.role) {
+            if let Some(Role::Input(input)) = self.model.by_vr(*vr).map(|v| v.role) {
                 set_load(&mut self.rates, input, *rate);
             }
         }
@@ -370,7 +378,7 @@ impl Instance {
 
     /// Copies the held loads back into the input values.
     fn store_loads(&mut self) {
-        for var in table() {
+        for var in self.model.table() {
             if let Role::Input(input) = var.role {
                 self.values[var.vr as usize] = Some(Value::Real(load_of(&self.loads, input)));
             }
@@ -387,7 +395,7 @@ impl Instance {
     ) -> Outcome {
         let mut delta = Loads::default();
         for (vr, s) in knowns.iter().zip(seed) {
-            match Self::variable(*vr, Kind::Real)?.role {
+            match self.variable(*vr, Kind::Real)?.role {
                 Role::Input(input) => {
                     let now = load_of(&delta, input);
                     set_load(&mut delta, input, now + s);
@@ -395,7 +403,7 @@ impl Instance {
                 _ => {
                     return refuse(format!(
                         "{} is not an input: only inputs are knowns here",
-                        by_vr(*vr).expect("known").name
+                        self.model.by_vr(*vr).expect("known").name
                     ))
                 }
             }
@@ -403,13 +411,13 @@ impl Instance {
         let sim = self.simulation()?;
         let (tip, root) = sim.feedthrough(&delta);
         for (vr, slot) in unknowns.iter().zip(out.iter_mut()) {
-            *slot = match Self::variable(*vr, Kind::Real)?.role {
+            *slot = match self.variable(*vr, Kind::Real)?.role {
                 Role::Output(Output::TipAcceleration) => tip,
                 Role::Output(Output::RootMoment) => root.moment,
                 Role::Output(Output::RootShear) => root.shear,
                 Role::Output(Output::RootStrain) => root.strain,
                 Role::Output(_) => 0.0,
-                _ => return refuse(format!("{} is not an output", by_vr(*vr).expect("unknown").name)),
+                _ => return refuse(format!("{} is not an output", self.model.by_vr(*vr).expect("unknown").name)),
             };
         }
         Ok(())
@@ -433,7 +441,7 @@ impl Instance {
         }
         let sim = match &snap.boom {
             Some(state) => {
-                let mut sim = build(&snap.values, snap.start_time, &snap.loads)?;
+                let mut sim = build(self.model, &snap.values, snap.start_time, &snap.loads)?;
                 sim.set_state(state.clone()).map_err(param_refusal)?;
                 Some(sim)
             }
@@ -454,9 +462,9 @@ fn param_refusal(e: crate::error::ParamError) -> Refusal {
 }
 
 /// The boom configuration the parameter values describe.
-fn config(values: &[Option<Value>]) -> Outcome<BoomConfig> {
-    let mut config = BoomConfig::default();
-    for var in table() {
+fn config(model: &Model, values: &[Option<Value>]) -> Outcome<BoomConfig> {
+    let mut config = (model.base)();
+    for var in model.table() {
         if let (Role::Parameter { apply, .. }, Some(value)) = (var.role, values[var.vr as usize]) {
             apply(&mut config, value).map_err(param_refusal)?;
         }
@@ -465,8 +473,8 @@ fn config(values: &[Option<Value>]) -> Outcome<BoomConfig> {
 }
 
 /// A boom at rest at `start` under `loads`, from the parameter values.
-fn build(values: &[Option<Value>], start: f64, loads: &Loads) -> Outcome<Simulation> {
-    let mut sim = Simulation::new(config(values)?).map_err(param_refusal)?;
+fn build(model: &Model, values: &[Option<Value>], start: f64, loads: &Loads) -> Outcome<Simulation> {
+    let mut sim = Simulation::new(config(model, values)?).map_err(param_refusal)?;
     // Finite parameters can still overflow the beam data (say L = 1e308).
     let sec = &sim.boom().section;
     let beam = [("D", sec.diameter), ("m_L", sec.mass_per_length), ("EI", sec.rigidity), ("t0", sec.t0)];
@@ -495,6 +503,8 @@ fn output(sim: &Simulation, output: Output) -> f64 {
         Output::RelativeDeflection => sim.tip_deflection() / sim.boom().section.length,
         Output::Modal(n) => sim.state().q.get(n).copied().unwrap_or(0.0),
         Output::StripDeflection(i) => sim.strip_deflection(i),
+        Output::RotorTotal => sim.boom().config.rotor.on_strips(sim.boom().section.length, sim.time()).0,
+        Output::RotorStrip(i) => sim.boom().config.rotor.on_strips(sim.boom().section.length, sim.time()).1[i],
     }
 }
 

@@ -3,7 +3,8 @@
 //! length, checksum, then little-endian numbers only (no pointers).
 
 use super::instance::Phase;
-use super::variables::{table, Value};
+use super::model::Model;
+use super::variables::Value;
 use crate::boom::MAX_MODES;
 use crate::load::{Loads, STRIPS};
 use crate::simulation::BoomState;
@@ -31,8 +32,8 @@ pub fn hash64(bytes: &[u8]) -> u64 {
 }
 
 impl Snapshot {
-    /// The byte form, bound to the model with hash `model`.
-    pub fn to_bytes(&self, model: u64) -> Vec<u8> {
+    /// The byte form, bound to `model`'s version.
+    pub fn to_bytes(&self, model: &Model) -> Vec<u8> {
         let mut p = Vec::new();
         p.push(self.phase.code());
         put(&mut p, self.start_time);
@@ -61,15 +62,15 @@ impl Snapshot {
         let mut out = Vec::with_capacity(HEADER + p.len());
         out.extend(MAGIC);
         out.extend(VERSION.to_le_bytes());
-        out.extend(model.to_le_bytes());
+        out.extend(model.hash().to_le_bytes());
         out.extend((p.len() as u64).to_le_bytes());
         out.extend(hash64(&p).to_le_bytes());
         out.extend(p);
         out
     }
 
-    /// Parses bytes made by [`Snapshot::to_bytes`] for the model `model`.
-    pub fn from_bytes(bytes: &[u8], model: u64) -> Result<Snapshot, String> {
+    /// Parses bytes made by [`Snapshot::to_bytes`] for `model`.
+    pub fn from_bytes(bytes: &[u8], model: &Model) -> Result<Snapshot, String> {
         let mut r = Reader(bytes);
         if r.take(8)? != MAGIC {
             return Err("not a TailBoom FMU state (bad magic)".into());
@@ -78,7 +79,7 @@ impl Snapshot {
         if version != VERSION {
             return Err(format!("FMU state format version {version}, this FMU reads {VERSION}"));
         }
-        if r.u64()? != model {
+        if r.u64()? != model.hash() {
             return Err("FMU state is from another model version (GUID differs)".into());
         }
         let len = r.u64()?;
@@ -89,19 +90,20 @@ impl Snapshot {
         if hash64(r.0) != sum {
             return Err("FMU state checksum mismatch (corrupted bytes)".into());
         }
-        read_payload(&mut r)
+        read_payload(&mut r, model)
     }
 }
 
-fn read_payload(r: &mut Reader) -> Result<Snapshot, String> {
+fn read_payload(r: &mut Reader, model: &Model) -> Result<Snapshot, String> {
     let phase = Phase::from_code(r.u8()?).ok_or("FMU state has an invalid phase")?;
     let start_time = r.finite()?;
     let count = r.u32()? as usize;
-    if count != table().len() {
-        return Err(format!("FMU state has {count} variables, this FMU {}", table().len()));
+    let table = model.table();
+    if count != table.len() {
+        return Err(format!("FMU state has {count} variables, this FMU {}", table.len()));
     }
     let mut values = Vec::with_capacity(count);
-    for var in table() {
+    for var in table {
         let (tag, bits) = (r.u8()?, r.u64()?);
         let value = match tag {
             0 => None,

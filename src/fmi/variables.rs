@@ -2,11 +2,11 @@
 //! start values, causality, dependencies, the get/set dispatch and the
 //! generated modelDescription.xml all come from here.
 
+use super::model::TAIL_BOOM;
 use crate::boom::{BoomConfig, MAX_MODES};
 use crate::error::ParamError;
 use crate::load::{LoadShape, STRIPS};
 use crate::modes::Roots;
-use std::sync::OnceLock;
 
 /// FMI base type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -51,7 +51,7 @@ pub enum Input {
     Tip,
 }
 
-/// Quantities computed from the simulated boom.
+/// Quantities computed from the simulated boom (and its rotor load).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Output {
     TipDeflection,
@@ -63,6 +63,9 @@ pub enum Output {
     RelativeDeflection,
     Modal(usize),
     StripDeflection(usize),
+    /// RotorLoad: the total rotor load and its per-strip average.
+    RotorTotal,
+    RotorStrip(usize),
 }
 
 impl Output {
@@ -113,6 +116,8 @@ pub enum Depends {
     Frequencies,
     /// Outputs with feedthrough at the start: every input and load parameter.
     Loads,
+    /// RotorLoad's outputs: its own parameters.
+    RotorLoad,
 }
 
 /// One row of the table.
@@ -176,20 +181,19 @@ impl Variable {
     }
 }
 
-/// The table, built once.
+/// TailBoom's table.
 pub fn table() -> &'static [Variable] {
-    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-    TABLE.get_or_init(build)
+    TAIL_BOOM.table()
 }
 
-/// The variable with value reference `vr`, if any.
+/// TailBoom's variable with value reference `vr`, if any.
 pub fn by_vr(vr: u32) -> Option<&'static Variable> {
-    table().get(vr as usize)
+    TAIL_BOOM.by_vr(vr)
 }
 
-/// The variable named `name`, if any.
+/// TailBoom's variable named `name`, if any.
 pub fn by_name(name: &str) -> Option<&'static Variable> {
-    table().iter().find(|v| v.name == name)
+    TAIL_BOOM.by_name(name)
 }
 
 /// Rows are pushed in value-reference order: vr = index.
@@ -295,10 +299,12 @@ fn checked(name: &'static str, v: Value, range: std::ops::RangeInclusive<i32>) -
     Ok(n as u32)
 }
 
-fn build() -> Vec<Variable> {
+/// TailBoom's variables.
+pub(super) fn tail_boom() -> Vec<Variable> {
     let mut b = Builder(Vec::new());
     geometry_parameters(&mut b);
     model_parameters(&mut b);
+    enable_rotor(&mut b);
     rotor_parameters(&mut b);
     inputs(&mut b);
     outputs(&mut b);
@@ -308,7 +314,7 @@ fn build() -> Vec<Variable> {
 
 fn geometry_parameters(b: &mut Builder) {
     let m = Some("m");
-    b.real_parameter("L", m, 4.0, |c, v| Ok(c.geometry.length = real(v)), "Boom length (Table 2)");
+    boom_length(b);
     b.real_parameter(
         "D1",
         m,
@@ -380,6 +386,22 @@ fn model_parameters(b: &mut Builder) {
     b.real_parameter("zeta", None, 0.0, |c, v| Ok(c.zeta = real(v)), "Modal damping ratio of every mode, in [0, 1)")
         .tunable()
         .min = Some(0.0);
+    load_scale(b);
+    b.parameter(
+        "loadShape",
+        Value::Integer(1),
+        |c, v| Ok(c.load_shape = LoadShape::from_code(integer(v))?),
+        "How F_z is spread along the boom: 1 half-sine pi/2 sin(pi x/L) (paper), 2 uniform",
+    )
+    .range(1.0, 2.0);
+}
+
+fn boom_length(b: &mut Builder) {
+    b.real_parameter("L", Some("m"), 4.0, |c, v| Ok(c.geometry.length = real(v)), "Boom length (Table 2)");
+}
+
+/// q∞ and S_F, which scale the rotor load.
+fn load_scale(b: &mut Builder) {
     b.real_parameter(
         "q_inf",
         Some("Pa"),
@@ -396,16 +418,9 @@ fn model_parameters(b: &mut Builder) {
         "Fuselage reference area of the rotor load",
     )
     .tunable();
-    b.parameter(
-        "loadShape",
-        Value::Integer(1),
-        |c, v| Ok(c.load_shape = LoadShape::from_code(integer(v))?),
-        "How F_z is spread along the boom: 1 half-sine pi/2 sin(pi x/L) (paper), 2 uniform",
-    )
-    .range(1.0, 2.0);
 }
 
-fn rotor_parameters(b: &mut Builder) {
+fn enable_rotor(b: &mut Builder) {
     b.parameter(
         "rotor.enabled",
         Value::Boolean(false),
@@ -413,6 +428,9 @@ fn rotor_parameters(b: &mut Builder) {
         "Add the paper's built-in rotor load q_inf S_F/L c_F(t, x) (eq. 2, section 5)",
     )
     .tunable();
+}
+
+fn rotor_parameters(b: &mut Builder) {
     b.real_parameter("rotor.f", Some("Hz"), 6.023, |c, v| Ok(c.rotor.frequency = real(v)), "Main rotor frequency");
     b.parameter(
         "rotor.N",
@@ -431,6 +449,30 @@ fn rotor_parameters(b: &mut Builder) {
         |c, v| Ok(c.rotor.phase = real(v)),
         "Phase of eq. 2 (the paper's gamma = 0.15 rad)",
     );
+}
+
+/// RotorLoad's variables: eq. (2) on the boom as outputs.
+pub(super) fn rotor_load() -> Vec<Variable> {
+    let mut b = Builder(Vec::new());
+    boom_length(&mut b);
+    load_scale(&mut b);
+    rotor_parameters(&mut b);
+    let v = b.push(
+        "F_z",
+        Kind::Real,
+        Role::Output(Output::RotorTotal),
+        "Total vertical rotor load on the boom, q_inf S_F alpha1 g(t)",
+    );
+    v.unit = Some("N");
+    v.depends = Depends::RotorLoad;
+    for i in 0..STRIPS {
+        let doc =
+            format!("Rotor load per length averaged over strip {} of 20 (feeds TailBoom's q_z[{}])", i + 1, i + 1);
+        let v = b.push(format!("q_z[{}]", i + 1), Kind::Real, Role::Output(Output::RotorStrip(i)), doc);
+        v.unit = Some("N/m");
+        v.depends = Depends::RotorLoad;
+    }
+    b.0
 }
 
 fn inputs(b: &mut Builder) {
@@ -560,6 +602,10 @@ impl Depends {
             Depends::BladeFrequency => &[&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR],
             Depends::Frequencies => &[&["L"], DIAMETER, SECTION, MASS, &["E"], &["paperRoots"]],
             Depends::Loads => &[&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR, LOADS],
+            Depends::RotorLoad => &[
+                &["L", "q_inf", "S_F", "rotor.f", "rotor.N", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3"],
+                &["rotor.phase"],
+            ],
         };
         let mut names: Vec<&str> = groups.iter().flat_map(|g| g.iter().copied()).collect();
         if self == Depends::Loads {

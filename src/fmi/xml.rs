@@ -3,14 +3,12 @@
 //! table changes it.
 
 use super::instance::CATEGORIES;
+use super::model::{Model, TAIL_BOOM};
 use super::snapshot::hash64;
-use super::variables::{table, Role, Value, Variable};
+use super::variables::{Role, Value, Variable};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use sha2::{Digest, Sha256};
-use std::sync::OnceLock;
-
-pub const MODEL_IDENTIFIER: &str = "TailBoom";
 
 /// Units: name, SI base exponents (kg, m, s, rad) and display units (name, factor).
 const UNITS: &[(&str, [i32; 4], &[(&str, f64)])] = &[
@@ -33,25 +31,35 @@ const UNITS: &[(&str, [i32; 4], &[(&str, f64)])] = &[
     ("rad", [0, 0, 0, 1], &[("deg", 57.29577951308232)]),
 ];
 
-/// The description with its GUID.
+/// TailBoom's description with its GUID.
 pub fn model_description() -> &'static str {
-    static XML: OnceLock<String> = OnceLock::new();
-    XML.get_or_init(|| write(guid()))
+    TAIL_BOOM.description_xml()
 }
 
-/// "{8-4-4-4-12}" from the SHA-256 of the description without a GUID.
+/// TailBoom's GUID.
 pub fn guid() -> &'static str {
-    static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| {
-        let d = Sha256::digest(write("").as_bytes());
-        let hex: String = d[..16].iter().map(|b| format!("{b:02x}")).collect();
-        format!("{{{}-{}-{}-{}-{}}}", &hex[..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
-    })
+    TAIL_BOOM.guid()
 }
 
-/// A number identifying this model version, for serialized FMU states.
-pub fn model_hash() -> u64 {
-    hash64(guid().as_bytes())
+impl Model {
+    /// modelDescription.xml, with the GUID.
+    pub fn description_xml(&self) -> &str {
+        self.xml.get_or_init(|| write(self, self.guid()))
+    }
+
+    /// "{8-4-4-4-12}" from the SHA-256 of the description without a GUID.
+    pub fn guid(&self) -> &str {
+        self.guid.get_or_init(|| {
+            let d = Sha256::digest(write(self, "").as_bytes());
+            let hex: String = d[..16].iter().map(|b| format!("{b:02x}")).collect();
+            format!("{{{}-{}-{}-{}-{}}}", &hex[..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+        })
+    }
+
+    /// A number identifying this model version, for serialized FMU states.
+    pub fn hash(&self) -> u64 {
+        hash64(self.guid().as_bytes())
+    }
 }
 
 fn elem<'a>(name: &'a str, attrs: &[(&str, &str)]) -> BytesStart<'a> {
@@ -78,7 +86,7 @@ impl Xml {
     }
 }
 
-fn write(guid: &str) -> String {
+fn write(model: &Model, guid: &str) -> String {
     let mut x = Xml(Writer::new_with_indent(Vec::new(), b' ', 2));
     x.0.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("writing to memory");
     let version = env!("CARGO_PKG_VERSION");
@@ -87,9 +95,9 @@ fn write(guid: &str) -> String {
         "fmiModelDescription",
         &[
             ("fmiVersion", "2.0"),
-            ("modelName", MODEL_IDENTIFIER),
+            ("modelName", model.identifier),
             ("guid", guid),
-            ("description", "Helicopter tail-boom vibrations: modal Euler-Bernoulli cantilever (Batrakov et al. 2017), exact modal integration"),
+            ("description", model.description),
             ("version", version),
             ("generationTool", &tool),
             ("variableNamingConvention", "structured"),
@@ -99,17 +107,17 @@ fn write(guid: &str) -> String {
     x.empty(
         "CoSimulation",
         &[
-            ("modelIdentifier", MODEL_IDENTIFIER),
+            ("modelIdentifier", model.identifier),
             ("needsExecutionTool", "false"),
             ("canHandleVariableCommunicationStepSize", "true"),
-            ("canInterpolateInputs", "true"),
+            ("canInterpolateInputs", flag(model.has_inputs)),
             ("maxOutputDerivativeOrder", "0"),
             ("canRunAsynchronuously", "false"),
             ("canBeInstantiatedOnlyOncePerProcess", "false"),
             ("canNotUseMemoryManagementFunctions", "true"),
             ("canGetAndSetFMUstate", "true"),
             ("canSerializeFMUstate", "true"),
-            ("providesDirectionalDerivative", "true"),
+            ("providesDirectionalDerivative", flag(model.has_inputs)),
         ],
     );
     units(&mut x);
@@ -121,13 +129,21 @@ fn write(guid: &str) -> String {
     let step = format!("{}", 1.0 / (360.0 * 6.023));
     x.empty("DefaultExperiment", &[("startTime", "0"), ("stopTime", "10"), ("stepSize", &step)]);
     x.open("ModelVariables", &[]);
-    table().iter().for_each(|v| variable(&mut x, v));
+    model.table().iter().for_each(|v| variable(&mut x, v));
     x.close("ModelVariables");
-    structure(&mut x);
+    structure(&mut x, model.table());
     x.close("fmiModelDescription");
     let mut text = String::from_utf8(x.0.into_inner()).expect("quick-xml writes UTF-8");
     text.push('\n');
     text
+}
+
+fn flag(on: bool) -> &'static str {
+    if on {
+        "true"
+    } else {
+        "false"
+    }
 }
 
 fn units(x: &mut Xml) {
@@ -180,25 +196,25 @@ fn variable(x: &mut Xml, v: &Variable) {
 }
 
 /// Outputs with their feedthrough inputs; initial unknowns with their knowns.
-fn structure(x: &mut Xml) {
-    let index = |name: &str| table().iter().position(|v| v.name == name).map(|i| (i + 1).to_string());
+fn structure(x: &mut Xml, table: &[Variable]) {
+    let index = |name: &str| table.iter().position(|v| v.name == name).map(|i| (i + 1).to_string());
     let unknown = |x: &mut Xml, v: &Variable, knowns: Vec<&str>| {
         let deps: Vec<String> = knowns.iter().filter_map(|n| index(n)).collect();
         let i = (v.vr + 1).to_string();
         x.empty("Unknown", &[("index", &i), ("dependencies", &deps.join(" "))]);
     };
     let inputs: Vec<&str> =
-        table().iter().filter(|v| matches!(v.role, Role::Input(_))).map(|v| v.name.as_str()).collect();
+        table.iter().filter(|v| matches!(v.role, Role::Input(_))).map(|v| v.name.as_str()).collect();
     x.open("ModelStructure", &[]);
     x.open("Outputs", &[]);
-    for v in table() {
+    for v in table {
         if let Role::Output(o) = v.role {
             unknown(x, v, if o.has_feedthrough() { inputs.clone() } else { Vec::new() });
         }
     }
     x.close("Outputs");
     x.open("InitialUnknowns", &[]);
-    for v in table().iter().filter(|v| matches!(v.role, Role::Output(_) | Role::Calculated(_))) {
+    for v in table.iter().filter(|v| matches!(v.role, Role::Output(_) | Role::Calculated(_))) {
         let mut knowns = v.depends.names();
         knowns.sort_by_key(|n| index(n).map(|i| i.parse::<usize>().unwrap_or(0)));
         unknown(x, v, knowns);

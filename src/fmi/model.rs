@@ -1,0 +1,70 @@
+//! The models this one binary serves. `TailBoom` is the boom; `RotorLoad`
+//! is the paper's eq. (2) rotor load as outputs, to couple to TailBoom's
+//! inputs in a co-simulation. Both run on the same instance machinery and
+//! physics; `fmi2Instantiate` tells them apart by GUID, so RotorLoad.fmu
+//! ships this same library under its own name.
+
+use super::variables::{self, Variable};
+use crate::boom::BoomConfig;
+use std::sync::OnceLock;
+
+pub struct Model {
+    pub identifier: &'static str,
+    pub description: &'static str,
+    build: fn() -> Vec<Variable>,
+    table: OnceLock<Vec<Variable>>,
+    /// The physics configuration the parameters start from.
+    pub base: fn() -> BoomConfig,
+    /// Whether the model has inputs to interpolate and differentiate by.
+    pub has_inputs: bool,
+    pub(super) xml: OnceLock<String>,
+    pub(super) guid: OnceLock<String>,
+}
+
+pub static TAIL_BOOM: Model = Model {
+    identifier: "TailBoom",
+    description: "Helicopter tail-boom vibrations: modal Euler-Bernoulli cantilever (Batrakov et al. 2017), \
+                  exact modal integration",
+    build: variables::tail_boom,
+    table: OnceLock::new(),
+    base: BoomConfig::default,
+    has_inputs: true,
+    xml: OnceLock::new(),
+    guid: OnceLock::new(),
+};
+
+pub static ROTOR_LOAD: Model = Model {
+    identifier: "RotorLoad",
+    description: "The main-rotor load on a helicopter tail boom of Batrakov et al. (2017), eq. (2): \
+                  total and per-strip vertical load for TailBoom's inputs",
+    build: variables::rotor_load,
+    table: OnceLock::new(),
+    base: rotor_base,
+    has_inputs: false,
+    xml: OnceLock::new(),
+    guid: OnceLock::new(),
+};
+
+/// Both models, for GUID dispatch and packing.
+pub const MODELS: [&Model; 2] = [&TAIL_BOOM, &ROTOR_LOAD];
+
+fn rotor_base() -> BoomConfig {
+    let mut config = BoomConfig::default();
+    config.rotor.enabled = true;
+    config
+}
+
+impl Model {
+    /// The variable table, vr = index.
+    pub fn table(&self) -> &[Variable] {
+        self.table.get_or_init(self.build)
+    }
+
+    pub fn by_vr(&self, vr: u32) -> Option<&Variable> {
+        self.table().get(vr as usize)
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.table().iter().find(|v| v.name == name)
+    }
+}

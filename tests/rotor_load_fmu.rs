@@ -1,0 +1,48 @@
+//! RotorLoad.fmu (the same library, a second model) loaded by the `fmi`
+//! crate: its outputs are the paper's eq. (2), evaluated here independently.
+
+mod common;
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiImport;
+use std::f64::consts::{PI, TAU};
+
+/// Eq. (2) and §5 with the defaults: total load [N] at time t.
+fn eq2_total(t: f64) -> f64 {
+    let (q_s, a1, a2, a3, phase, n, f) = (653.7 * 4.269, 0.0189, -0.329, 0.7891, 0.15, 4.0, 6.023);
+    q_s * a1 * (1.0 + a2 * (1.0 + a3 * (phase + n * TAU * f * t).cos()).powi(4))
+}
+
+#[test]
+fn outputs_are_equation_2_on_the_strips() {
+    common::packed_fmu();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/target/fmu/RotorLoad.fmu");
+    let import: Fmi2Import = fmi::import::from_path(path).expect("import RotorLoad.fmu");
+    let md = import.model_description();
+    let vr = |name: &str| md.model_variable_by_name(name).expect(name).value_reference;
+    let strips: Vec<u32> = (1..=20).map(|i| vr(&format!("q_z[{i}]"))).collect();
+    let (total, length) = (vr("F_z"), vr("L"));
+    let mut inst = import.instantiate_cs("rotor", false, true).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.set_real(&[length], &[5.0]).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let h = 1.0 / (360.0 * 6.023);
+    for k in 0..400 {
+        let t = k as f64 * h;
+        let mut f = [0.0];
+        inst.get_real(&[total], &mut f).unwrap();
+        assert!((f[0] - eq2_total(t)).abs() < 1e-12 * 130.0, "t={t}: {} vs {}", f[0], eq2_total(t));
+        let mut q = vec![0.0; 20];
+        inst.get_real(&strips, &mut q).unwrap();
+        // strip i carries (F/L) ∫ ½π sin(πx̄) over it, per unit length
+        for (i, qi) in q.iter().enumerate() {
+            let (a, b) = (i as f64 / 20.0, (i + 1) as f64 / 20.0);
+            let expected = f[0] / 5.0 * 0.5 * ((PI * a).cos() - (PI * b).cos()) * 20.0;
+            assert!((qi - expected).abs() < 1e-12 * 30.0, "strip {i}: {qi} vs {expected}");
+        }
+        assert!((q.iter().sum::<f64>() * 5.0 / 20.0 - f[0]).abs() < 1e-11 * 130.0, "strips sum to the total");
+        inst.do_step(t, h, true).unwrap();
+    }
+}
