@@ -357,9 +357,7 @@ impl Instance {
         }
         sim.set_time(time);
         sim.step(h);
-        let state = sim.state();
-        let loads = state.loads.strips.iter().chain([&state.loads.total, &state.loads.tip]);
-        if !state.q.iter().chain(&state.q_dot).chain(loads).all(|x| x.is_finite()) {
+        if !finite_state(sim) {
             // Nothing to roll back to: as FMI says, restore a state or reset.
             return refuse(format!(
                 "the step from {time} s by {h} s overflowed (parameters or inputs out of range); \
@@ -523,6 +521,14 @@ fn derived(boom: &crate::boom::Boom, derived: Derived) -> f64 {
             a * a / sec.t0 / std::f64::consts::TAU
         }
     }
+}
+
+/// Whether the modal state (and the loads, if ramped) stayed finite. Held
+/// loads need no check: inputs are checked when set.
+fn finite_state(sim: &Simulation) -> bool {
+    let state = sim.state();
+    let loads = || state.loads.strips.iter().chain([&state.loads.total, &state.loads.tip]);
+    state.q.iter().chain(&state.q_dot).all(|x| x.is_finite()) && (!sim.is_ramping() || loads().all(|x| x.is_finite()))
 }
 
 /// Sets one load input; true when it was a strip load.
