@@ -220,10 +220,10 @@ impl Simulation {
             strip_force + loads.total + loads.tip + rotor,
             strip_moment + 0.5 * length * (loads.total + rotor) + length * loads.tip,
         );
-        let (q, q_dot, force) = (&self.state.q, &self.state.q_dot, &self.force.modal);
-        for (n, (a, m)) in now.accel.iter_mut().zip(&self.boom.modes).enumerate() {
+        let motion = self.state.q.iter().zip(&self.state.q_dot).zip(&self.force.modal);
+        for ((a, m), ((x, v), f)) in now.accel.iter_mut().zip(&self.boom.modes).zip(motion) {
             let osc = m.oscillator;
-            *a = force[n] - 2.0 * osc.zeta * osc.omega * q_dot[n] - osc.omega * osc.omega * q[n];
+            *a = f - 2.0 * osc.zeta * osc.omega * v - osc.omega * osc.omega * x;
         }
         if !self.phasors.is_empty() {
             for (a, m) in now.accel.iter_mut().zip(&self.boom.modes) {
@@ -275,13 +275,13 @@ impl Simulation {
         let rotor_phasors = self.phasors.get(1..).unwrap_or(&[]);
         let harmonics = rotor_phasors.len();
         let state = &mut self.state;
-        let per_mode = cache.modes.iter().zip(&self.force.modal).zip(&self.force_rate.modal).zip(&self.rotor_mean);
-        for (n, (((c, &f), &f1), &mean)) in per_mode.enumerate() {
+        let inputs = cache.modes.iter().zip(&self.force.modal).zip(&self.force_rate.modal).zip(&self.rotor_mean);
+        let states = state.q.iter_mut().zip(state.q_dot.iter_mut());
+        for (n, ((((c, &f), &f1), &mean), (x, v))) in inputs.zip(states).enumerate() {
             let f0 = f + mean;
-            let (x, v) = (state.q[n], state.q_dot[n]);
             let d = &c.phi_minus_identity;
-            let mut x1 = x + (d[0][0] * x + d[0][1] * v) + c.hold[0] * f0 + c.ramp[0] * f1;
-            let mut v1 = v + (d[1][0] * x + d[1][1] * v) + c.hold[1] * f0 + c.ramp[1] * f1;
+            let mut x1 = *x + (d[0][0] * *x + d[0][1] * *v) + c.hold[0] * f0 + c.ramp[0] * f1;
+            let mut v1 = *v + (d[1][0] * *x + d[1][1] * *v) + c.hold[1] * f0 + c.ramp[1] * f1;
             if harmonics > 0 {
                 let responses = &cache.rotor[n * harmonics..(n + 1) * harmonics];
                 for (z, [dx, dv]) in rotor_phasors.iter().zip(responses) {
@@ -289,8 +289,7 @@ impl Simulation {
                     v1 += (z * dv).re;
                 }
             }
-            state.q[n] = x1;
-            state.q_dot[n] = v1;
+            (*x, *v) = (x1, v1);
         }
         // Compensated (Kahan) sum: the rotor phase N Ω t must not drift
         // with the rounding of thousands of step sizes.
