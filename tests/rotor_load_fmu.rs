@@ -46,3 +46,31 @@ fn outputs_are_equation_2_on_the_strips() {
         inst.do_step(t, h, true).unwrap();
     }
 }
+
+#[test]
+fn a_state_of_one_model_is_refused_by_the_other() {
+    use std::ffi::CString;
+    use tailboom::fmi::abi::*;
+    use tailboom::fmi::model::{ROTOR_LOAD, TAIL_BOOM};
+    let callbacks = Box::new(fmi::fmi2::CallbackFunctions::default());
+    let cb = &*callbacks as *const _ as *const fmi2CallbackFunctions;
+    let name = CString::new("either").unwrap();
+    let instantiate = |guid: &str| {
+        let guid = CString::new(guid).unwrap();
+        // SAFETY: valid strings and callbacks that outlive the instance.
+        let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), std::ptr::null(), cb, 0, 0) };
+        assert!(!c.is_null());
+        c
+    };
+    let (boom, rotor) = (instantiate(TAIL_BOOM.guid()), instantiate(ROTOR_LOAD.guid()));
+    // SAFETY: live instances from fmi2Instantiate; the state slot starts NULL.
+    unsafe {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(boom, &mut state), 0);
+        assert_eq!(fmi2SetFMUstate(rotor, state), 3, "a TailBoom state does not fit RotorLoad");
+        assert_eq!(fmi2SetFMUstate(boom, state), 0);
+        assert_eq!(fmi2FreeFMUstate(boom, &mut state), 0);
+        fmi2FreeInstance(boom);
+        fmi2FreeInstance(rotor);
+    }
+}

@@ -423,6 +423,7 @@ impl Instance {
 
     pub fn snapshot(&self) -> Snapshot {
         Snapshot {
+            model: self.model.hash(),
             phase: self.phase,
             start_time: self.start_time,
             values: self.values.clone(),
@@ -434,6 +435,9 @@ impl Instance {
 
     /// Restores a snapshot; a snapshot that does not fit changes nothing.
     pub fn restore(&mut self, snap: &Snapshot) -> Outcome {
+        if snap.model != self.model.hash() {
+            return refuse(format!("the FMU state is not of a {} instance", self.model.identifier));
+        }
         if snap.boom.is_none() && matches!(snap.phase, Phase::StepComplete | Phase::Terminated) {
             return refuse(format!("FMU state in {} has no boom state", snap.phase.name()));
         }

@@ -17,6 +17,8 @@ const HEADER: usize = 8 + 4 + 8 + 8 + 8;
 /// Everything an instance needs to continue from a point.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {
+    /// [`Model::hash`] of the model it was taken from.
+    pub model: u64,
     pub phase: Phase,
     pub start_time: f64,
     pub values: Vec<Option<Value>>,
@@ -127,7 +129,7 @@ fn read_payload(r: &mut Reader, model: &Model) -> Result<Snapshot, String> {
     if !r.0.is_empty() {
         return Err("FMU state: trailing bytes".into());
     }
-    Ok(Snapshot { phase, start_time, values, loads, rates, boom })
+    Ok(Snapshot { model: model.hash(), phase, start_time, values, loads, rates, boom })
 }
 
 fn put(out: &mut Vec<u8>, x: f64) {
