@@ -254,6 +254,11 @@ impl Instance {
     /// Sets variables of one kind: all are checked before any is applied,
     /// and a refused retuning rolls every value of the call back.
     pub fn set(&mut self, vrs: &[u32], values: &[Value]) -> Outcome {
+        if let ([vr], [Value::Real(x)]) = (vrs, values) {
+            if self.set_one_input(*vr, *x) {
+                return Ok(());
+            }
+        }
         let mut retune = false;
         for (vr, value) in vrs.iter().zip(values) {
             let var = self.variable(*vr, value.kind())?;
@@ -276,6 +281,25 @@ impl Instance {
                 return Err(refusal);
             }
         }
+        self.hold_loads(strips_changed);
+        Ok(())
+    }
+
+    /// The hot path of a co-simulation step, one finite value for one input;
+    /// false (nothing done) for anything else, which the general path handles.
+    fn set_one_input(&mut self, vr: u32, x: f64) -> bool {
+        let Some(Role::Input(input)) = self.model.by_vr(vr).map(|v| v.role) else { return false };
+        if !x.is_finite() {
+            return false;
+        }
+        self.values[vr as usize] = Some(Value::Real(x));
+        let strip = set_load(&mut self.loads, input, x);
+        self.hold_loads(strip);
+        true
+    }
+
+    /// Hands the held loads to the boom, projecting the strips only if they changed.
+    fn hold_loads(&mut self, strips_changed: bool) {
         if let Some(sim) = self.sim.as_mut() {
             if strips_changed {
                 sim.set_loads(&self.loads);
@@ -283,7 +307,6 @@ impl Instance {
                 sim.set_point_loads(self.loads.total, self.loads.tip);
             }
         }
-        Ok(())
     }
 
     /// Whether `var` may take `value` now; true when it is a tunable
