@@ -6,10 +6,10 @@
 //! the `log` crate) naming the function or the variable.
 
 use fmi::fmi2::CallbackFunctions;
-use log::{Level, LevelFilter, Log, Metadata, Record};
+use log::{Level, LevelFilter};
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr::{null, null_mut};
-use std::sync::{Mutex, Once};
+use std::sync::Once;
 use tailboom::fmi::abi::*;
 use tailboom::fmi::variables::by_name;
 use tailboom::fmi::xml::guid;
@@ -21,25 +21,9 @@ const MODEL_EXCHANGE: c_int = 0;
 
 // ---------------------------------------------------------------- logging
 
-/// Every message the FMU sent: (instance name, level, message).
-static LINES: Mutex<Vec<(String, Level, String)>> = Mutex::new(Vec::new());
-
-struct Recorder;
-
-impl Log for Recorder {
-    fn enabled(&self, _: &Metadata) -> bool {
-        true
-    }
-
-    fn log(&self, record: &Record) {
-        let line = (record.target().to_string(), record.level(), record.args().to_string());
-        LINES.lock().unwrap_or_else(|e| e.into_inner()).push(line);
-    }
-
-    fn flush(&self) {}
-}
-
-static RECORDER: Recorder = Recorder;
+#[path = "common/log_lines.rs"]
+mod log_lines;
+use log_lines::{LINES, RECORDER};
 
 fn init_logging() {
     static ONCE: Once = Once::new();

@@ -19,14 +19,14 @@
 
 use fmi::fmi2::CallbackFunctions;
 use libloading::Library;
-use log::{Level, LevelFilter, Log, Metadata, Record};
+use log::{Level, LevelFilter};
 use std::collections::HashMap;
 use std::ffi::{c_char, c_int, CString};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::ptr::{null, null_mut};
-use std::sync::{Mutex, Once, OnceLock};
+use std::sync::{Once, OnceLock};
 use std::time::{Duration, Instant, SystemTime};
 use tailboom::fmi::abi::{fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Status, fmi2String};
 use tailboom::fmi::calls::Call;
@@ -221,25 +221,9 @@ fn attribute(text: &str, name: &str) -> Option<String> {
 
 // ==================================================================== child
 
-/// The messages the FMU logged: (instance name, level, message).
-static LINES: Mutex<Vec<(String, Level, String)>> = Mutex::new(Vec::new());
-
-struct Recorder;
-
-impl Log for Recorder {
-    fn enabled(&self, _: &Metadata) -> bool {
-        true
-    }
-
-    fn log(&self, record: &Record) {
-        let line = (record.target().to_string(), record.level(), record.args().to_string());
-        LINES.lock().unwrap_or_else(|e| e.into_inner()).push(line);
-    }
-
-    fn flush(&self) {}
-}
-
-static RECORDER: Recorder = Recorder;
+#[path = "common/log_lines.rs"]
+mod log_lines;
+use log_lines::{LINES, RECORDER};
 
 fn child(name: &str) {
     log::set_logger(&RECORDER).expect("one logger");

@@ -3,9 +3,23 @@
 
 use super::instance::Phase::{self, *};
 
-/// The FMI functions that act on an instance.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Call {
+/// Declares [`Call`] and `Call::ALL` from one list, so that ALL is complete.
+macro_rules! calls {
+    ($($name:ident),* $(,)?) => {
+        /// The FMI functions that act on an instance.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub enum Call {
+            $($name),*
+        }
+
+        impl Call {
+            /// Every call, for tests that probe them all.
+            pub const ALL: [Call; [$(stringify!($name)),*].len()] = [$(Call::$name),*];
+        }
+    };
+}
+
+calls! {
     SetDebugLogging,
     SetupExperiment,
     EnterInitializationMode,
@@ -44,44 +58,6 @@ const READABLE: &[Phase] = &[Initialization, StepComplete, Terminated];
 const WRITABLE: &[Phase] = &[Instantiated, Initialization, StepComplete];
 
 impl Call {
-    /// Every call, for tests that probe them all.
-    pub const ALL: [Call; 31] = {
-        use Call::*;
-        [
-            SetDebugLogging,
-            SetupExperiment,
-            EnterInitializationMode,
-            ExitInitializationMode,
-            Terminate,
-            Reset,
-            FreeInstance,
-            GetReal,
-            GetInteger,
-            GetBoolean,
-            GetString,
-            SetReal,
-            SetInteger,
-            SetBoolean,
-            SetString,
-            GetFmuState,
-            SetFmuState,
-            FreeFmuState,
-            SerializedFmuStateSize,
-            SerializeFmuState,
-            DeserializeFmuState,
-            GetDirectionalDerivative,
-            SetRealInputDerivatives,
-            GetRealOutputDerivatives,
-            DoStep,
-            CancelStep,
-            GetStatus,
-            GetRealStatus,
-            GetIntegerStatus,
-            GetBooleanStatus,
-            GetStringStatus,
-        ]
-    };
-
     /// The phases in which the call is legal (FMI 2.0, section 4.2.4).
     pub fn allowed(self) -> &'static [Phase] {
         use Call::*;
