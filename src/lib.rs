@@ -7,7 +7,6 @@
 
 #![deny(unsafe_op_in_unsafe_fn)]
 
-pub mod analysis;
 pub mod boom;
 pub mod error;
 pub mod fmi;

@@ -1,7 +1,7 @@
 //! The static limit against beam theory, and the paper's §5 results.
 
 use std::f64::consts::PI;
-use tailboom::analysis::{amplitude, beat_period};
+use tailboom_analysis::{amplitude, beat_period};
 use tailboom::{BoomConfig, LoadShape, Loads, Roots, Simulation};
 
 /// Runs a damped boom (ζ = 0.3) under a constant load until it is at rest.

@@ -9,7 +9,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use tailboom::analysis;
+use tailboom_analysis as analysis;
 
 /// Parameters and experiment of one run.
 #[derive(Clone, Debug)]

@@ -9,7 +9,8 @@ use crate::{beam, BeamArgs, OutArgs};
 use anyhow::{Context, Result};
 use clap::Args;
 use std::path::{Path, PathBuf};
-use tailboom::{analysis, BoomConfig, RotorLoad};
+use tailboom::{BoomConfig, RotorLoad};
+use tailboom_analysis as analysis;
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {

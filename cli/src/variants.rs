@@ -9,7 +9,8 @@ use crate::simulate::RunArgs;
 use crate::{BeamArgs, OutArgs};
 use anyhow::{Context, Result};
 use clap::Args;
-use tailboom::{analysis, RotorLoad};
+use tailboom::RotorLoad;
+use tailboom_analysis as analysis;
 
 #[derive(Args, Debug)]
 pub struct VariantsArgs {

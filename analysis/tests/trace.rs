@@ -1,7 +1,7 @@
 //! The trace readers on signals whose answers are known in closed form.
 
 use std::f64::consts::TAU;
-use tailboom::analysis::{amplitude, beat_period, dominant_frequencies};
+use tailboom_analysis::{amplitude, beat_period, dominant_frequencies};
 
 fn sampled(f: impl Fn(f64) -> f64, dt: f64, seconds: f64) -> Vec<f64> {
     (0..(seconds / dt) as usize).map(|k| f(k as f64 * dt)).collect()
