@@ -1,6 +1,7 @@
 //! Analysis of TailBoom output traces, for the `tailboom` CLI and the tests.
 //! Kept out of the FMU library so that `TailBoom.so` links only the model.
 
+pub mod fatigue;
 pub mod trace;
 
 pub use trace::*;
