@@ -1,24 +1,20 @@
 //! TailBoom: a helicopter tail-boom vibration model — the modal
-//! Euler–Bernoulli cantilever of Batrakov et al. (2017) — and its FMI 2.0
-//! Co-Simulation wrapper.
+//! Euler–Bernoulli cantilever of Batrakov et al. (2017), generalised to a
+//! tapered boom with concentrated masses, a flexible root and a moving
+//! fuselage — and its FMI 2.0 Co-Simulation wrapper.
 //!
-//! The physics modules know nothing of FMI; `fmi` (the variable table, the
-//! model instance and the C ABI) only translates and delegates.
+//! `physics` knows nothing of FMI; `fmi` (the variable table, the model
+//! instance and the C ABI) only translates and delegates.
 
 #![deny(unsafe_op_in_unsafe_fn)]
 
-pub mod boom;
 pub mod error;
 pub mod fmi;
-pub mod load;
-pub mod modes;
-pub mod oscillator;
-pub mod section;
-pub mod simulation;
+pub mod physics;
 
-pub use boom::{Boom, BoomConfig, MAX_MODES};
 pub use error::ParamError;
-pub use load::{LoadShape, Loads, RotorLoad, STRIPS};
-pub use modes::{ModeShape, Roots};
-pub use section::{BoomGeometry, Section};
-pub use simulation::{BoomState, RootLoads, Simulation};
+pub use physics::{boom, load, modes, oscillator, section, simulation};
+pub use physics::{
+    Boom, BoomConfig, BoomGeometry, BoomState, LoadShape, Loads, ModeShape, PointMass, RootLoads, Roots, RotorLoad,
+    Section, Simulation, GAUGES, MASSES, MAX_MODES, STRIPS,
+};

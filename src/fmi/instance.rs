@@ -5,9 +5,9 @@
 use super::model::Model;
 use super::snapshot::Snapshot;
 use super::variables::{Derived, Input, Kind, Output, Role, Value, Variable};
-use crate::boom::{BoomConfig, MAX_MODES};
-use crate::load::Loads;
-use crate::simulation::Simulation;
+use crate::physics::boom::{BoomConfig, MAX_MODES};
+use crate::physics::load::Loads;
+use crate::physics::simulation::Simulation;
 
 /// FMI status codes (fmi2Status).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -534,7 +534,7 @@ fn output(sim: &Simulation, output: Output) -> f64 {
 }
 
 /// The value of a calculated parameter.
-fn derived(boom: &crate::boom::Boom, derived: Derived) -> f64 {
+fn derived(boom: &crate::physics::boom::Boom, derived: Derived) -> f64 {
     let sec = &boom.section;
     match derived {
         Derived::Diameter => sec.diameter,
@@ -544,7 +544,7 @@ fn derived(boom: &crate::boom::Boom, derived: Derived) -> f64 {
         Derived::TimeScale => sec.t0,
         Derived::BladeFrequency => boom.n_omega_bar(),
         Derived::Frequency(n) => {
-            let a = crate::modes::root(n + 1, boom.config.roots);
+            let a = crate::physics::modes::root(n + 1, boom.config.roots);
             a * a / sec.t0 / std::f64::consts::TAU
         }
     }

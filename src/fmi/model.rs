@@ -5,7 +5,7 @@
 //! ships this same library under its own name.
 
 use super::variables::{self, Variable};
-use crate::boom::BoomConfig;
+use crate::physics::boom::BoomConfig;
 use std::sync::OnceLock;
 
 pub struct Model {

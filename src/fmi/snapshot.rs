@@ -5,13 +5,13 @@
 use super::instance::Phase;
 use super::model::Model;
 use super::variables::Value;
-use crate::boom::MAX_MODES;
-use crate::load::{Loads, STRIPS};
-use crate::simulation::BoomState;
+use crate::physics::boom::MAX_MODES;
+use crate::physics::load::{Loads, STRIPS};
+use crate::physics::simulation::BoomState;
 use sha2::{Digest, Sha256};
 
 const MAGIC: &[u8; 8] = b"TAILBOOM";
-const VERSION: u32 = 2;
+const VERSION: u32 = 3;
 const HEADER: usize = 8 + 4 + 8 + 8 + 8;
 
 /// Everything an instance needs to continue from a point.
@@ -140,6 +140,7 @@ fn put_loads(out: &mut Vec<u8>, l: &Loads) {
     put(out, l.total);
     l.strips.iter().for_each(|x| put(out, *x));
     put(out, l.tip);
+    l.root_motion.iter().for_each(|x| put(out, *x));
 }
 
 /// Bounds-checked little-endian reads.
@@ -182,7 +183,8 @@ impl<'a> Reader<'a> {
         for s in strips.iter_mut() {
             *s = self.finite()?;
         }
-        Ok(Loads { total, strips, tip: self.finite()? })
+        let tip = self.finite()?;
+        Ok(Loads { total, strips, tip, root_motion: [self.finite()?, self.finite()?] })
     }
 
     fn boom_state(&mut self) -> Result<BoomState, String> {

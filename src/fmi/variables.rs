@@ -3,10 +3,10 @@
 //! generated modelDescription.xml all come from here.
 
 use super::model::TAIL_BOOM;
-use crate::boom::{BoomConfig, MAX_MODES};
+use crate::physics::boom::{BoomConfig, MAX_MODES};
 use crate::error::ParamError;
-use crate::load::{LoadShape, STRIPS};
-use crate::modes::Roots;
+use crate::physics::load::{LoadShape, STRIPS};
+use crate::physics::modes::Roots;
 
 /// FMI base type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

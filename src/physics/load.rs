@@ -28,7 +28,8 @@ impl LoadShape {
     }
 }
 
-/// The external loads (or their time derivatives), all positive up (+z).
+/// The external loads and the root's motion (or their time derivatives),
+/// all positive up (+z).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Loads {
     /// Total vertical force on the boom, spread by the [`LoadShape`] [N].
@@ -37,6 +38,9 @@ pub struct Loads {
     pub strips: [f64; STRIPS],
     /// Point force at the tip [N].
     pub tip: f64,
+    /// Motion of the root attachment: vertical acceleration [m/s²] and
+    /// angular acceleration, positive raising the tip [rad/s²].
+    pub root_motion: [f64; 2],
 }
 
 impl Loads {
@@ -46,10 +50,23 @@ impl Loads {
         for (s, r) in strips.iter_mut().zip(&rate.strips) {
             *s += r * dt;
         }
-        Loads { total: self.total + rate.total * dt, strips, tip: self.tip + rate.tip * dt }
+        let [a, alpha] = self.root_motion;
+        let [da, dalpha] = rate.root_motion;
+        Loads {
+            total: self.total + rate.total * dt,
+            strips,
+            tip: self.tip + rate.tip * dt,
+            root_motion: [a + da * dt, alpha + dalpha * dt],
+        }
     }
 
-    /// Resultant vertical force [N] and its moment about the root [N·m].
+    /// Whether the root moves.
+    pub fn moves_root(&self) -> bool {
+        self.root_motion != [0.0; 2]
+    }
+
+    /// Resultant vertical force [N] and its moment about the root [N·m] of
+    /// the applied loads (the root's motion applies none).
     pub fn resultant(&self, length: f64) -> (f64, f64) {
         let width = length / STRIPS as f64;
         let mut force = self.total + self.tip;

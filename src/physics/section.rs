@@ -1,5 +1,6 @@
-//! The equivalent uniform boom of the paper's §5: from the tapered boom's
-//! Table 2 data and the small parameter γ to D, m_L, I, EI and the time scale t0.
+//! Cross-sections of the boom (paper §5): from the Table 2 data and the
+//! small parameter γ to D, m_L, I, EI and the time scale t0, either of the
+//! equivalent uniform boom or of the tapered boom at any station.
 
 use crate::error::ParamError;
 use serde::{Deserialize, Serialize};
@@ -77,7 +78,17 @@ impl BoomGeometry {
     /// Checks every input and derives the equivalent uniform section.
     pub fn section(&self) -> Result<Section, ParamError> {
         self.validate()?;
-        let d = 0.5 * (self.d_root + self.d_tip) * (1.0 + self.gamma);
+        self.section_at(0.5 * (self.d_root + self.d_tip) * (1.0 + self.gamma))
+    }
+
+    /// The tapered boom's section at x̄ = x/L: D(x̄) = (1 + γ)(D1 + (D2 − D1) x̄).
+    pub fn tapered_section(&self, x: f64) -> Result<Section, ParamError> {
+        self.validate()?;
+        self.section_at((self.d_root + (self.d_tip - self.d_root) * x) * (1.0 + self.gamma))
+    }
+
+    /// The section formulas at outer diameter `d` (`paper_section` chooses which).
+    fn section_at(&self, d: f64) -> Result<Section, ParamError> {
         let (skin_area, inner) = if self.paper_section {
             // Paper §5 as printed: 2πδD and (D − δ)⁴ (they reproduce Table 3).
             (2.0 * PI * self.skin * d, d - self.skin)
@@ -86,7 +97,7 @@ impl BoomGeometry {
             (PI * self.skin * d, d - 2.0 * self.skin)
         };
         if d <= 2.0 * self.skin {
-            let why = format!("wall must be thinner than half the equivalent diameter D = {d} m");
+            let why = format!("wall must be thinner than half the diameter D = {d} m");
             return Err(ParamError::new("delta", self.skin, why));
         }
         let n_s = f64::from(self.stringers);

@@ -1,10 +1,13 @@
 //! A boom in motion: the modal state, exact steps, and the outputs an
-//! engineer reads (tip motion, root loads by force summation, strain).
+//! engineer reads (tip motion, root and gauge loads by force summation,
+//! strain). It works on any modal basis: nothing here asks how the modes
+//! were found.
 
-use crate::boom::{Boom, BoomConfig, Mode};
+use crate::physics::boom::{Boom, BoomConfig, Mode};
 use crate::error::ParamError;
-use crate::load::{Loads, STRIPS};
-use crate::oscillator::StepCoefficients;
+use crate::physics::load::{Loads, STRIPS};
+use crate::physics::structure::GAUGES;
+use crate::physics::oscillator::StepCoefficients;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 use std::cell::{Cell, Ref, RefCell};
@@ -51,6 +54,8 @@ pub struct Simulation {
     cache: Option<StepCache>,
     /// Resultant force and root moment of the strip loads alone.
     strip_resultant: (f64, f64),
+    /// Moment of the strip loads about each gauge station.
+    strip_gauge_moments: [f64; GAUGES],
     /// What the outputs need now, recomputed on first use after a change of
     /// state, time or load (so a step followed by a new load costs one).
     now: RefCell<Now>,
@@ -63,6 +68,8 @@ pub struct Simulation {
 struct Now {
     accel: Vec<f64>,
     applied: (f64, f64),
+    /// The rotor load's resultant now [N].
+    rotor: f64,
     tip_acceleration: f64,
     root: RootLoads,
 }
@@ -92,6 +99,7 @@ impl Simulation {
             ramping: false,
             cache: None,
             strip_resultant: (0.0, 0.0),
+            strip_gauge_moments: [0.0; GAUGES],
             now: RefCell::new(Now { accel: vec![0.0; n], ..Now::default() }),
             stale: Cell::new(true),
         };
@@ -195,9 +203,20 @@ impl Simulation {
         self.ramping = *rates != Loads::default();
     }
 
+    /// Holds a new root motion (a_z, α), the loads unchanged.
+    pub fn set_root_motion(&mut self, motion: [f64; 2]) {
+        self.state.loads.root_motion = motion;
+        self.force.update_base(&self.boom.modes, &self.state.loads);
+        self.stale.set(true);
+    }
+
     fn update_strip_resultant(&mut self) {
         let strips = Loads { strips: self.state.loads.strips, ..Loads::default() };
         self.strip_resultant = strips.resultant(self.boom.section.length);
+        let q = &self.state.loads.strips;
+        for (m, g) in self.strip_gauge_moments.iter_mut().zip(&self.boom.gauges) {
+            *m = g.per_strip.iter().zip(q).map(|(c, q)| c * q).sum();
+        }
     }
 
     /// The modal accelerations and applied resultant, recomputed if stale.
@@ -213,6 +232,7 @@ impl Simulation {
         let length = self.boom.section.length;
         let rotor = self.boom.config.rotor.force_scale()
             * self.boom.harmonics.iter().zip(&self.phasors).map(|(h, z)| h.amplitude * z.re).sum::<f64>();
+        now.rotor = rotor;
         let loads = &self.state.loads;
         let (strip_force, strip_moment) = self.strip_resultant;
         // The rotor load is the half-sine shape: its resultant acts at mid-boom.
@@ -230,7 +250,7 @@ impl Simulation {
                 *a += m.rotor.iter().zip(&self.phasors).map(|(r, z)| r * z.re).sum::<f64>();
             }
         }
-        (now.tip_acceleration, now.root) = self.inertia_balance(now.applied, &now.accel);
+        (now.tip_acceleration, now.root) = self.inertia_balance(now.applied, loads.root_motion, &now.accel);
     }
 
     fn update_phasors(&mut self) {
@@ -362,12 +382,47 @@ impl Simulation {
     pub fn feedthrough(&self, loads: &Loads) -> (f64, RootLoads) {
         let mut modal = ModalLoad::new(self.boom.modes.len());
         modal.update(&self.boom.modes, None, loads);
-        self.inertia_balance(loads.resultant(self.boom.section.length), &modal.modal)
+        self.inertia_balance(loads.resultant(self.boom.section.length), loads.root_motion, &modal.modal)
+    }
+
+    /// The jump of the gauge moments when `loads` are added at an instant
+    /// (their exact partial derivatives, as for [`Simulation::feedthrough`]).
+    pub fn gauge_feedthrough(&self, loads: &Loads) -> [f64; GAUGES] {
+        let mut modal = ModalLoad::new(self.boom.modes.len());
+        modal.update(&self.boom.modes, None, loads);
+        std::array::from_fn(|k| {
+            let g = &self.boom.gauges[k];
+            let strips: f64 = g.per_strip.iter().zip(&loads.strips).map(|(c, q)| c * q).sum();
+            self.gauge_balance(k, g.per_total * loads.total + g.per_tip * loads.tip + strips, loads, &modal.modal)
+        })
+    }
+
+    /// Bending moment [N·m] at gauge `k` by force summation over what lies
+    /// outboard of it: applied loads minus inertia loads, masses included.
+    pub fn gauge_moment(&self, k: usize) -> f64 {
+        let now = self.now();
+        let g = &self.boom.gauges[k];
+        let loads = &self.state.loads;
+        let applied = g.per_total * loads.total + g.per_tip * loads.tip + g.per_rotor * now.rotor;
+        self.gauge_balance(k, applied + self.strip_gauge_moments[k], loads, &now.accel)
+    }
+
+    /// Bottom-fibre strain at gauge `k`, (D/2) M/EI there [1].
+    pub fn gauge_strain(&self, k: usize) -> f64 {
+        self.gauge_moment(k) * self.boom.gauges[k].strain_per_moment
+    }
+
+    fn gauge_balance(&self, k: usize, applied: f64, loads: &Loads, accel: &[f64]) -> f64 {
+        let arm: f64 = self.boom.modes.iter().zip(accel).map(|(m, a)| m.gauge_arm[k] * a).sum();
+        let sec = &self.boom.section;
+        let [a_z, alpha] = loads.root_motion;
+        let [first, second] = self.boom.gauges[k].rigid;
+        applied - sec.mass_per_length * sec.length * sec.length * arm - first * a_z - second * alpha
     }
 
     /// Tip acceleration and root loads from the applied (force, moment) and
     /// the modal accelerations: one pass, the root loads by force summation.
-    fn inertia_balance(&self, (force, moment): (f64, f64), accel: &[f64]) -> (f64, RootLoads) {
+    fn inertia_balance(&self, (force, moment): (f64, f64), [a_z, alpha]: [f64; 2], accel: &[f64]) -> (f64, RootLoads) {
         let (mut tip, mut area, mut arm) = (0.0, 0.0, 0.0);
         for (m, a) in self.boom.modes.iter().zip(accel) {
             tip += m.tip * a;
@@ -376,15 +431,22 @@ impl Simulation {
         }
         let sec = &self.boom.section;
         let inertia = sec.mass_per_length * sec.length;
-        let moment = moment - inertia * sec.length * arm;
-        (tip, RootLoads { shear: force - inertia * area, moment, strain: moment * self.boom.strain_per_moment })
+        let mut moment = moment - inertia * sec.length * arm;
+        let mut shear = force - inertia * area;
+        if a_z != 0.0 || alpha != 0.0 {
+            // The rigid-body inertia of the moving root's boom.
+            let [mass, first, second] = self.boom.rigid;
+            shear -= mass * a_z + first * alpha;
+            moment -= first * a_z + second * alpha;
+        }
+        (tip, RootLoads { shear, moment, strain: moment * self.boom.strain_per_moment })
     }
 
     /// Root moment from the mode shapes' curvature, EI w''(0): converges
     /// slowly with the mode count; kept to compare against force summation.
     pub fn curvature_root_moment(&self) -> f64 {
         let sec = &self.boom.section;
-        sec.rigidity / (sec.length * sec.length) * self.modal_sum(|m| m.shape.derivative(2, 0.0), |n| self.state.q[n])
+        sec.rigidity / (sec.length * sec.length) * self.modal_sum(|m| m.shape.curvature(0.0), |n| self.state.q[n])
     }
 
     /// Mechanical energy ½ m_L L Σ (q̇² + ω² q²) [J] (orthonormal modes).
@@ -403,13 +465,15 @@ impl Simulation {
 struct ModalLoad {
     /// Modal force of the strip loads alone.
     strips: Vec<f64>,
+    /// Modal force of the root's motion (empty while the root is still).
+    base: Vec<f64>,
     /// Modal force of all the loads.
     modal: Vec<f64>,
 }
 
 impl ModalLoad {
     fn new(modes: usize) -> Self {
-        ModalLoad { strips: vec![0.0; modes], modal: vec![0.0; modes] }
+        ModalLoad { strips: vec![0.0; modes], base: Vec::new(), modal: vec![0.0; modes] }
     }
 
     /// Projects `new`; the strips only if they differ from `old` (or no `old`).
@@ -419,13 +483,26 @@ impl ModalLoad {
                 *s = m.per_strip.iter().zip(&new.strips).map(|(p, q)| p * q).sum();
             }
         }
-        self.update_points(modes, new.total, new.tip);
+        self.update_base(modes, new);
+    }
+
+    /// Projects the root's motion, then the point loads.
+    fn update_base(&mut self, modes: &[Mode], loads: &Loads) {
+        self.base.clear();
+        if loads.moves_root() {
+            let [a_z, alpha] = loads.root_motion;
+            self.base.extend(modes.iter().map(|m| m.per_base[0] * a_z + m.per_base[1] * alpha));
+        }
+        self.update_points(modes, loads.total, loads.tip);
     }
 
     /// Projects new point loads onto the modes, with the strip part kept.
     fn update_points(&mut self, modes: &[Mode], total: f64, tip: f64) {
         for ((f, m), s) in self.modal.iter_mut().zip(modes).zip(&self.strips) {
             *f = m.per_total * total + m.per_tip * tip + s;
+        }
+        for (f, b) in self.modal.iter_mut().zip(&self.base) {
+            *f += b;
         }
     }
 }

@@ -1,0 +1,291 @@
+//! Numerical bending modes of any boom: a p-version finite-element model
+//! on x̄ = x/L with hierarchical beam elements.
+//!
+//! Why this method: between its concentrated masses the boom is smooth (its
+//! taper is polynomial), so a few high-order elements whose ends sit at the
+//! masses converge exponentially, where cubic elements converge as h⁴ and
+//! need thousands of elements (and round-off) to reach 1e-9. Each element
+//! carries the cubic Hermite functions (w and w′ at its ends, C¹ across
+//! elements) and bubbles B_k (k = 2…p) whose second derivative is the
+//! Legendre polynomial P_k: the stiffness of a uniform element is then
+//! diagonal in the bubbles, and the matrices stay well conditioned at any p.
+//!
+//! ρ is linear and κ a quartic in x̄, so Gauss–Legendre with p + 4 points
+//! integrates every element matrix exactly. The generalised eigenproblem
+//! K x = λ M x is solved in inverse form, as the eigenvalues μ = 1/λ of
+//! L⁻¹ M L⁻ᵀ with K = L Lᵀ after a symmetric diagonal scaling: the low modes,
+//! the ones we keep, are then the largest eigenvalues, which a dense
+//! symmetric solver gets to full relative precision.
+
+use crate::physics::structure::Layout;
+use gauss_quad::GaussLegendre;
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use std::sync::Arc;
+
+/// Resolution of the element model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mesh {
+    /// Highest bubble order p: the element polynomials have degree p + 2.
+    pub order: usize,
+    /// Longest element, as a fraction of L.
+    pub max_element: f64,
+}
+
+impl Default for Mesh {
+    /// Converged to round-off for the first ten modes (see tests/numerical_modes.rs).
+    fn default() -> Self {
+        Mesh { order: 12, max_element: 0.25 }
+    }
+}
+
+/// The element partition and the boom's mass law, shared by all modes.
+#[derive(Debug, PartialEq)]
+pub struct Elements {
+    /// Element ends on [0, 1], increasing.
+    pub nodes: Vec<f64>,
+    pub order: usize,
+    /// ρ(x̄) = density[0] + density[1] x̄.
+    pub density: [f64; 2],
+}
+
+impl Elements {
+    /// Local functions per element: 4 Hermite + (p − 1) bubbles.
+    fn locals(&self) -> usize {
+        self.order + 3
+    }
+
+    /// The element holding x̄, and its local coordinate ξ ∈ [−1, 1].
+    fn locate(&self, x: f64) -> (usize, f64) {
+        let last = self.nodes.len() - 2;
+        let e = self.nodes[1..].partition_point(|&b| b < x).min(last);
+        let (a, b) = (self.nodes[e], self.nodes[e + 1]);
+        (e, (2.0 * x - a - b) / (b - a))
+    }
+}
+
+/// One numerical mode: its coefficients on every element.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElementMode {
+    pub elements: Arc<Elements>,
+    /// `locals()` coefficients per element, element after element.
+    coefficients: Vec<f64>,
+}
+
+impl ElementMode {
+    /// d^k φ/dx̄^k at x̄, k = 0, 1, 2.
+    pub fn derivative(&self, k: usize, x: f64) -> f64 {
+        let el = &self.elements;
+        let (e, xi) = el.locate(x);
+        let jacobian = 0.5 * (el.nodes[e + 1] - el.nodes[e]);
+        let basis = Basis::at(xi, el.order, jacobian);
+        let c = &self.coefficients[e * el.locals()..(e + 1) * el.locals()];
+        let values = match k {
+            0 => &basis.value,
+            1 => &basis.slope,
+            _ => &basis.curvature,
+        };
+        c.iter().zip(values).map(|(c, v)| c * v).sum::<f64>() / jacobian.powi(k as i32)
+    }
+
+    /// ∫_a^b g(x̄) φ(x̄) dx̄ by Gauss–Legendre on each element piece, with
+    /// `extra` points beyond what integrates polynomials of φ's degree.
+    pub fn integrate(&self, a: f64, b: f64, extra: usize, g: impl Fn(f64) -> f64) -> f64 {
+        let el = &self.elements;
+        let rule = GaussLegendre::new(el.order + 4 + extra).expect("at least 2 points");
+        let mut sum = 0.0;
+        for (e, w) in el.nodes.windows(2).enumerate() {
+            let (lo, hi) = (w[0].max(a), w[1].min(b));
+            if hi <= lo {
+                continue;
+            }
+            let c = &self.coefficients[e * el.locals()..(e + 1) * el.locals()];
+            let jacobian = 0.5 * (w[1] - w[0]);
+            sum += rule.integrate(lo, hi, |x| {
+                let xi = (2.0 * x - w[0] - w[1]) / (w[1] - w[0]);
+                let basis = Basis::at(xi, el.order, jacobian);
+                g(x) * c.iter().zip(&basis.value).map(|(c, v)| c * v).sum::<f64>()
+            });
+        }
+        sum
+    }
+}
+
+/// The local functions at one ξ: values, and derivatives in ξ.
+struct Basis {
+    value: Vec<f64>,
+    slope: Vec<f64>,
+    curvature: Vec<f64>,
+}
+
+impl Basis {
+    /// Hermite functions with slope DOFs in x̄ (hence the Jacobian), then the
+    /// bubbles B_k = ∫∫P_k, which vanish with their slope at both ends.
+    fn at(xi: f64, order: usize, jacobian: f64) -> Basis {
+        let p = legendre(xi, order + 2);
+        let j = jacobian;
+        let (x2, x3) = (xi * xi, xi * xi * xi);
+        let mut value = vec![(2.0 - 3.0 * xi + x3) / 4.0, j * (1.0 - xi - x2 + x3) / 4.0];
+        value.extend([(2.0 + 3.0 * xi - x3) / 4.0, j * (-1.0 - xi + x2 + x3) / 4.0]);
+        let mut slope = vec![(-3.0 + 3.0 * x2) / 4.0, j * (-1.0 - 2.0 * xi + 3.0 * x2) / 4.0];
+        slope.extend([(3.0 - 3.0 * x2) / 4.0, j * (-1.0 + 2.0 * xi + 3.0 * x2) / 4.0]);
+        let mut curvature = vec![1.5 * xi, j * (-2.0 + 6.0 * xi) / 4.0, -1.5 * xi, j * (2.0 + 6.0 * xi) / 4.0];
+        for k in 2..=order {
+            let kf = k as f64;
+            let upper = (p[k + 2] - p[k]) / (2.0 * kf + 3.0);
+            let lower = (p[k] - p[k - 2]) / (2.0 * kf - 1.0);
+            value.push((upper - lower) / (2.0 * kf + 1.0));
+            slope.push((p[k + 1] - p[k - 1]) / (2.0 * kf + 1.0));
+            curvature.push(p[k]);
+        }
+        Basis { value, slope, curvature }
+    }
+}
+
+/// P_0(ξ)…P_n(ξ) by the three-term recurrence.
+fn legendre(xi: f64, n: usize) -> Vec<f64> {
+    let mut p = vec![1.0, xi];
+    for k in 1..n {
+        let kf = k as f64;
+        p.push(((2.0 * kf + 1.0) * xi * p[k] - kf * p[k - 1]) / (kf + 1.0));
+    }
+    p
+}
+
+/// The lowest `count` modes of a boom: dimensionless eigenvalues
+/// λ̄ = ω̄² (ω = ω̄/t0 of the root section) and shapes normalised by the full
+/// mass operator, ∫ρφ² + Σ μ φ(x̄_k)² + Σ j φ′(x̄_k)² = 1.
+pub fn modes(layout: &Layout, mesh: Mesh, count: usize) -> Vec<(f64, ElementMode)> {
+    let elements = Arc::new(partition(layout, mesh));
+    let dofs = Dofs::new(&elements, layout.root_spring.is_some());
+    let (k, m) = assemble(layout, &elements, &dofs);
+    let n = dofs.count;
+    // Symmetric scaling to a unit stiffness diagonal, then the inverse form.
+    let scale = DVector::from_fn(n, |i, _| 1.0 / k[(i, i)].sqrt());
+    let ks = DMatrix::from_fn(n, n, |i, j| scale[i] * k[(i, j)] * scale[j]);
+    let ms = DMatrix::from_fn(n, n, |i, j| scale[i] * m[(i, j)] * scale[j]);
+    let chol = ks.cholesky().expect("the stiffness of a supported boom is positive definite");
+    let l = chol.l();
+    let a = l.solve_lower_triangular(&ms).expect("L is regular");
+    let c = l.solve_lower_triangular(&a.transpose()).expect("L is regular");
+    let c = (&c + c.transpose()) * 0.5;
+    let eigen = SymmetricEigen::new(c);
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| eigen.eigenvalues[j].total_cmp(&eigen.eigenvalues[i]));
+    let lt = l.transpose();
+    order
+        .into_iter()
+        .take(count.min(n))
+        .enumerate()
+        .map(|(index, i)| {
+            let z = lt.solve_upper_triangular(&eigen.eigenvectors.column(i).into_owned()).expect("L is regular");
+            let x = z.component_mul(&scale);
+            let lambda = (x.transpose() * &k * &x)[0] / (x.transpose() * &m * &x)[0];
+            let norm = (x.transpose() * &m * &x)[0].sqrt();
+            let mode = ElementMode { elements: elements.clone(), coefficients: dofs.scatter(&x, 1.0 / norm) };
+            (lambda, oriented(mode, index + 1))
+        })
+        .collect()
+}
+
+/// The sign convention of the closed-form cantilever modes: φ_n(1) has the
+/// sign of (−1)ⁿ (or, where the tip does not move, φ_n′(1) has).
+fn oriented(mut mode: ElementMode, n: usize) -> ElementMode {
+    let tip = mode.derivative(0, 1.0);
+    let probe = if tip.abs() > 1e-6 { tip } else { mode.derivative(1, 1.0) };
+    let want = if n % 2 == 0 { 1.0 } else { -1.0 };
+    if probe * want < 0.0 {
+        mode.coefficients.iter_mut().for_each(|c| *c = -*c);
+    }
+    mode
+}
+
+/// Elements ending at every breakpoint, none longer than `max_element`.
+fn partition(layout: &Layout, mesh: Mesh) -> Elements {
+    let mut nodes = vec![0.0];
+    for w in layout.breakpoints().windows(2) {
+        let pieces = ((w[1] - w[0]) / mesh.max_element).ceil().max(1.0) as usize;
+        nodes.extend((1..=pieces).map(|i| if i == pieces { w[1] } else { w[0] + (w[1] - w[0]) * i as f64 / pieces as f64 }));
+    }
+    Elements { nodes, order: mesh.order.max(2), density: layout.density }
+}
+
+/// Global numbering: (w, w′) at each node, w(0) = 0 always and w′(0) = 0
+/// when clamped; then each element's bubbles.
+struct Dofs {
+    /// For each element, the global index of each local function (None: fixed at 0).
+    map: Vec<Vec<Option<usize>>>,
+    count: usize,
+}
+
+impl Dofs {
+    fn new(el: &Elements, root_rotates: bool) -> Dofs {
+        let nodes = el.nodes.len();
+        let mut next = 0;
+        let mut node_dof = vec![[None, None]; nodes];
+        for (i, slot) in node_dof.iter_mut().enumerate() {
+            let free = [i > 0, i > 0 || root_rotates];
+            for (d, f) in slot.iter_mut().zip(free) {
+                if f {
+                    *d = Some(next);
+                    next += 1;
+                }
+            }
+        }
+        let map = (0..nodes - 1)
+            .map(|e| {
+                let [w0, t0] = node_dof[e];
+                let [w1, t1] = node_dof[e + 1];
+                let mut local = vec![w0, t0, w1, t1];
+                local.extend((2..=el.order).map(|_| {
+                    next += 1;
+                    Some(next - 1)
+                }));
+                local
+            })
+            .collect();
+        Dofs { map, count: next }
+    }
+
+    /// Element-by-element coefficients of the global vector `x`, times `scale`.
+    fn scatter(&self, x: &DVector<f64>, scale: f64) -> Vec<f64> {
+        self.map.iter().flatten().map(|g| g.map_or(0.0, |g| scale * x[g])).collect()
+    }
+}
+
+/// The global stiffness and mass matrices, concentrated masses and the root spring included.
+fn assemble(layout: &Layout, el: &Elements, dofs: &Dofs) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = dofs.count;
+    let (mut k, mut m) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+    let rule = GaussLegendre::new(el.order + 4).expect("at least 2 points");
+    for (e, w) in el.nodes.windows(2).enumerate() {
+        let jacobian = 0.5 * (w[1] - w[0]);
+        for &(xi, weight) in rule.as_node_weight_pairs() {
+            let x = w[0] + (xi + 1.0) * jacobian;
+            let basis = Basis::at(xi, el.order, jacobian);
+            let stiffness = weight * layout.stiffness(x) / jacobian.powi(3);
+            let mass = weight * layout.density(x) * jacobian;
+            for (a, ga) in dofs.map[e].iter().enumerate() {
+                let Some(ga) = *ga else { continue };
+                for (b, gb) in dofs.map[e].iter().enumerate() {
+                    let Some(gb) = *gb else { continue };
+                    k[(ga, gb)] += stiffness * basis.curvature[a] * basis.curvature[b];
+                    m[(ga, gb)] += mass * basis.value[a] * basis.value[b];
+                }
+            }
+        }
+    }
+    for lumped in &layout.masses {
+        let node = el.nodes.iter().position(|&x| (x - lumped.station).abs() <= 1e-9).expect("masses sit on nodes");
+        let (e, local) = if node == 0 { (0, 0) } else { (node - 1, 2) };
+        if let Some(g) = dofs.map[e][local] {
+            m[(g, g)] += lumped.mass;
+        }
+        if let Some(g) = dofs.map[e][local + 1] {
+            m[(g, g)] += lumped.rotary;
+        }
+    }
+    if let (Some(spring), Some(g)) = (layout.root_spring, dofs.map[0][1]) {
+        k[(g, g)] += spring;
+    }
+    (k, m)
+}

@@ -1,0 +1,25 @@
+//! The boom's physics in pure safe Rust, from structure to motion:
+//! - `section`: the cross-section formulas (the paper's §5 or standard thin wall);
+//! - `structure`: the boom as built: taper, concentrated masses, root flexibility;
+//! - `modes`: the uniform clamped boom's cantilever modes in closed form;
+//! - `fe`: numerical modes of any other boom (hierarchical beam elements);
+//! - `shape`: one mode shape, whichever way it was computed;
+//! - `boom`: the modal basis and every load projection on it;
+//! - `load`, `oscillator`, `simulation`: the loads, the exact step, the boom in motion.
+
+pub mod boom;
+pub mod fe;
+pub mod load;
+pub mod modes;
+pub mod oscillator;
+pub mod section;
+pub mod shape;
+pub mod simulation;
+pub mod structure;
+
+pub use boom::{Boom, BoomConfig, MAX_MODES};
+pub use load::{LoadShape, Loads, RotorLoad, STRIPS};
+pub use modes::{ModeShape, Roots};
+pub use section::{BoomGeometry, Section};
+pub use simulation::{BoomState, RootLoads, Simulation};
+pub use structure::{PointMass, GAUGES, MASSES};

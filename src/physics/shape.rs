@@ -1,0 +1,88 @@
+//! One bending mode shape φ(x̄) on x̄ = x/L, whichever way it was computed:
+//! the closed-form cantilever mode of the uniform clamped boom, or a
+//! numerical mode of any other. Everything the modal basis needs of a
+//! shape is asked here, and only here do the two kinds differ.
+
+use crate::physics::fe::ElementMode;
+use crate::physics::modes::ModeShape;
+use std::f64::consts::PI;
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    /// X_n of the uniform clamped boom (ρ = 1): closed-form integrals.
+    Cantilever(ModeShape),
+    /// A mode of the element model, with the boom's mass law ρ(x̄).
+    Numerical(ElementMode),
+}
+
+/// Gauss points beyond exactness for polynomials, where the weight is a sine.
+const SINE_EXTRA: usize = 12;
+
+impl Shape {
+    /// φ(x̄).
+    pub fn value(&self, x: f64) -> f64 {
+        match self {
+            Shape::Cantilever(s) => s.value(x),
+            Shape::Numerical(s) => s.derivative(0, x),
+        }
+    }
+
+    /// dφ/dx̄.
+    pub fn slope(&self, x: f64) -> f64 {
+        match self {
+            Shape::Cantilever(s) => s.derivative(1, x),
+            Shape::Numerical(s) => s.derivative(1, x),
+        }
+    }
+
+    /// d²φ/dx̄² (the curvature, L² w″ per unit q).
+    pub fn curvature(&self, x: f64) -> f64 {
+        match self {
+            Shape::Cantilever(s) => s.derivative(2, x),
+            Shape::Numerical(s) => s.derivative(2, x),
+        }
+    }
+
+    /// ∫_a^b φ dx̄.
+    pub fn integral(&self, a: f64, b: f64) -> f64 {
+        match self {
+            Shape::Cantilever(s) => s.integral(a, b),
+            Shape::Numerical(s) => s.integrate(a, b, 0, |_| 1.0),
+        }
+    }
+
+    /// ∫₀¹ ½π sin(πx̄) φ dx̄: the projection of the half-sine load shape.
+    pub fn half_sine(&self) -> f64 {
+        match self {
+            Shape::Cantilever(s) => s.half_sine_projection(),
+            Shape::Numerical(s) => s.integrate(0.0, 1.0, SINE_EXTRA, |x| 0.5 * PI * (PI * x).sin()),
+        }
+    }
+
+    /// ∫_s^1 ρ φ dx̄: the inertia-load resultant outboard of s per unit q̈.
+    pub fn mass_integral(&self, s: f64) -> f64 {
+        match self {
+            Shape::Cantilever(shape) => shape.integral(s, 1.0),
+            Shape::Numerical(m) => {
+                let [r0, r1] = m.elements.density;
+                m.integrate(s, 1.0, 0, |x| r0 + r1 * x)
+            }
+        }
+    }
+
+    /// ∫_s^1 (x̄ − s) ρ φ dx̄: its moment about s.
+    pub fn mass_moment(&self, s: f64) -> f64 {
+        match self {
+            // The root's by the closed form the uniform boom always used.
+            Shape::Cantilever(shape) if s == 0.0 => shape.first_moment(),
+            // By parts: [(x̄ − s) X⁽⁻¹⁾]_s^1 − ∫_s^1 X⁽⁻¹⁾ dx̄.
+            Shape::Cantilever(shape) => {
+                (1.0 - s) * shape.derivative(-1, 1.0) - (shape.derivative(-2, 1.0) - shape.derivative(-2, s))
+            }
+            Shape::Numerical(m) => {
+                let [r0, r1] = m.elements.density;
+                m.integrate(s, 1.0, 0, |x| (x - s) * (r0 + r1 * x))
+            }
+        }
+    }
+}
