@@ -3,13 +3,20 @@
 
 mod beam;
 mod campbell;
+mod cases;
+mod fatigue;
+mod heatmap;
 mod load_history;
 mod master;
+mod metrics;
 mod modes;
 mod paper;
+mod params;
 mod plot;
 mod progress;
 mod simulate;
+mod sweep;
+mod sweep_map;
 mod table3;
 mod variants;
 
@@ -39,6 +46,15 @@ enum Command {
     Campbell(campbell::CampbellArgs),
     /// All seven variants through the FMU (Fig. 14): amplitudes and beat periods.
     Variants(variants::VariantsArgs),
+    /// Rainflow cycles of a CSV column, Miner damage per flight hour and life:
+    /// writes DIR/fatigue_cycles.csv (range, mean, count, start, end; count 0.5 for a half cycle),
+    /// fatigue_matrix.png and fatigue_histogram.png.
+    Fatigue(fatigue::FatigueArgs),
+    /// Many cases in parallel, one row each in DIR/sweep.csv: the case's columns, then peak_tip_w [m],
+    /// peak_root_strain, beat_period [s], dominant_frequency [Hz], rotor_margin, margin_mode, margin_order,
+    /// damage_per_hour, life_hours [h] and error (empty where the case ran); and DIR/sweep_map.png.
+    /// Cases already in DIR/sweep.csv are skipped.
+    Sweep(sweep::SweepArgs),
 }
 
 /// Which equivalent boom: a Table 3 variant or any γ, and which ā_n.
@@ -70,6 +86,8 @@ fn main() -> std::process::ExitCode {
         Command::Modes(args) => modes::run(&args),
         Command::Campbell(args) => campbell::run(&args),
         Command::Variants(args) => variants::run(&args),
+        Command::Fatigue(args) => fatigue::run(&args),
+        Command::Sweep(args) => sweep::run(&args),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

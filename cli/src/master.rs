@@ -2,13 +2,19 @@
 //! `fmi` crate: the CLI runs the artifact users ship, not the library behind it.
 
 use crate::load_history::LoadHistory;
+use crate::params::Params;
 use crate::progress::Progress;
 use anyhow::{anyhow, bail, Context, Result};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::schema::fmi2::{Causality, ScalarVariable, ScalarVariableElement};
 use fmi::traits::FmiImport;
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{LazyLock, Mutex};
+use std::time::{Duration, Instant};
 use tailboom_analysis as analysis;
 
 /// Parameters and experiment of one run.
@@ -24,6 +30,10 @@ pub struct Setup {
     pub rotor_f: f64,
     pub duration: f64,
     pub step: f64,
+    /// Any parameters by name, set after the ones above (a later one wins).
+    pub params: Params,
+    /// More outputs to record, by name.
+    pub record: Vec<String>,
 }
 
 /// Outputs sampled at every communication point, t = 0 included.
@@ -38,6 +48,13 @@ pub struct Trace {
     /// The FMU's f[1]…f[nModes] [Hz].
     pub frequencies: Vec<f64>,
     pub n_omega_bar: f64,
+    /// rotor.f [Hz] and rotor.N as the FMU holds them after initialization.
+    pub rotor_f: f64,
+    pub blades: i32,
+    /// The outputs of `Setup::record`, in its order.
+    pub extra: Vec<(String, Vec<f64>)>,
+    /// Wall time of the stepping loop alone (the cost of the simulation).
+    pub stepping: Duration,
 }
 
 const OUTPUTS: [&str; 5] = ["tip.w", "tip.w_ddot", "root.M", "root.strain", "tip.relDeflection"];
@@ -64,31 +81,57 @@ impl Fmu {
         Ok(var.map_err(|_| anyhow!("the FMU has no variable {name}"))?.value_reference)
     }
 
+    /// Runs `setup`; an error carries what the FMU logged about it.
     pub fn run(&self, setup: &Setup, loads: Option<&LoadHistory>, progress: &mut Progress) -> Result<Trace> {
+        static RUNS: AtomicUsize = AtomicUsize::new(0);
+        let name = format!("tailboom-cli-{}", RUNS.fetch_add(1, Ordering::Relaxed));
+        let captured = CAPTURE.load(Ordering::Relaxed);
+        if captured {
+            messages().insert(name.clone(), Vec::new());
+        }
+        let result = self.run_named(&name, setup, loads, progress);
+        let said = if captured { messages().remove(&name).unwrap_or_default() } else { Vec::new() };
+        match result {
+            Err(e) if !said.is_empty() => Err(e.context(format!("TailBoom.fmu: {}", said.join("; ")))),
+            other => other,
+        }
+    }
+
+    fn run_named(
+        &self,
+        name: &str,
+        setup: &Setup,
+        loads: Option<&LoadHistory>,
+        progress: &mut Progress,
+    ) -> Result<Trace> {
         if !(setup.step > 0.0 && setup.duration > 0.0) {
             bail!("step ({} s) and duration ({} s) must be > 0", setup.step, setup.duration);
         }
-        let mut inst = self.import.instantiate_cs("tailboom-cli", false, false).context("instantiating")?;
+        let mut inst = self.import.instantiate_cs(name, false, false).context("instantiating")?;
         inst.setup_experiment(None, 0.0, None).context("fmi2SetupExperiment")?;
         self.set_parameters(&mut inst, setup)?;
         inst.enter_initialization_mode().context("fmi2EnterInitializationMode")?;
         inst.exit_initialization_mode().context("fmi2ExitInitializationMode (parameters rejected?)")?;
+        let n_modes = self.get_integer(&mut inst, "nModes")?.max(0) as usize;
+        let rotor_f = self.get_real(&mut inst, "rotor.f")?;
+        let blades = self.get_integer(&mut inst, "rotor.N")?;
 
         let inputs = match loads {
             Some(h) => h.columns().iter().map(|c| self.vr(c)).collect::<Result<Vec<_>>>()?,
             None => Vec::new(),
         };
-        let outputs = OUTPUTS.iter().map(|n| self.vr(n)).collect::<Result<Vec<_>>>()?;
-        let n_modes = setup.modes.max(0) as usize;
+        let outputs = OUTPUTS.iter().copied().chain(setup.record.iter().map(String::as_str));
+        let outputs = outputs.map(|n| self.vr(n)).collect::<Result<Vec<_>>>()?;
         let derived = std::iter::once("NomegaBar".to_string()).chain((1..=n_modes).map(|n| format!("f[{n}]")));
         let derived_vrs = derived.map(|n| self.vr(&n)).collect::<Result<Vec<_>>>()?;
         let mut derived = vec![0.0; derived_vrs.len()];
         inst.get_real(&derived_vrs, &mut derived).context("reading f[n]")?;
 
         let steps = (setup.duration / setup.step).round().max(1.0) as usize;
-        let mut trace = Trace::with_capacity(setup.step, steps + 1, derived[0], derived[1..].to_vec());
+        let mut trace = Trace::with_capacity(setup, steps + 1, derived[0], derived[1..].to_vec());
+        (trace.rotor_f, trace.blades) = (rotor_f, blades);
         let mut values = vec![0.0; inputs.len()];
-        let mut out = [0.0; OUTPUTS.len()];
+        let mut out = vec![0.0; outputs.len()];
         let mut feed = |inst: &mut InstanceCS, t: f64| -> Result<()> {
             if let Some(h) = loads {
                 h.sample(t, &mut values);
@@ -100,6 +143,7 @@ impl Fmu {
         inst.get_real(&outputs, &mut out).context("reading outputs")?;
         trace.push(0.0, &out);
         progress.start(steps as u64);
+        let started = Instant::now();
         for k in 0..steps {
             let t = k as f64 * setup.step;
             // The FMU holds inputs over a step; the step mean of a linearly
@@ -113,6 +157,7 @@ impl Fmu {
             trace.push(t_next, &out);
             progress.inc(1);
         }
+        trace.stepping = started.elapsed();
         inst.terminate().context("fmi2Terminate")?;
         Ok(trace)
     }
@@ -128,7 +173,65 @@ impl Fmu {
         }
         let n = s.modes;
         inst.set_integer(&[self.vr("nModes")?], &[n]).with_context(|| format!("setting nModes = {n}"))?;
+        for (name, value) in &s.params {
+            self.set_named(inst, name, value).with_context(|| format!("setting {name} = {value}"))?;
+        }
         Ok(())
+    }
+
+    /// The variable `name` if it is a parameter (or input) the master may set.
+    pub fn parameter(&self, name: &str) -> Result<&ScalarVariable> {
+        let var = self.import.model_description().model_variable_by_name(name);
+        let var = var.map_err(|_| anyhow!("the FMU has no variable named {name:?}"))?;
+        match &var.causality {
+            Causality::Parameter | Causality::Input => Ok(var),
+            other => bail!("{name} is not a parameter (its causality is {other:?})"),
+        }
+    }
+
+    /// Sets `name` from text, typed by its modelDescription entry.
+    fn set_named(&self, inst: &mut InstanceCS, name: &str, value: &str) -> Result<()> {
+        let var = self.parameter(name)?;
+        let vr = [var.value_reference];
+        let refused = |e| anyhow!("refused by the FMU ({e:?})");
+        match &var.elem {
+            ScalarVariableElement::Real(_) => {
+                let v: f64 = value.parse().map_err(|_| anyhow!("{value:?} is not a real number"))?;
+                inst.set_real(&vr, &[v]).map(drop).map_err(refused)
+            }
+            ScalarVariableElement::Integer(_) | ScalarVariableElement::Enumeration => {
+                let v: i32 = value.parse().map_err(|_| anyhow!("{value:?} is not an integer"))?;
+                inst.set_integer(&vr, &[v]).map(drop).map_err(refused)
+            }
+            ScalarVariableElement::Boolean(_) => {
+                let v = parse_bool(value)?;
+                inst.set_boolean(&vr, &[i32::from(v)]).map(drop).map_err(refused)
+            }
+            ScalarVariableElement::String => {
+                let v = std::ffi::CString::new(value).map_err(|_| anyhow!("a string with a NUL byte"))?;
+                inst.set_string(&vr, &[v]).map_err(refused)
+            }
+        }
+    }
+
+    fn get_integer(&self, inst: &mut InstanceCS, name: &str) -> Result<i32> {
+        let mut v = [0];
+        inst.get_integer(&[self.vr(name)?], &mut v).with_context(|| format!("reading {name}"))?;
+        Ok(v[0])
+    }
+
+    fn get_real(&self, inst: &mut InstanceCS, name: &str) -> Result<f64> {
+        let mut v = [0.0];
+        inst.get_real(&[self.vr(name)?], &mut v).with_context(|| format!("reading {name}"))?;
+        Ok(v[0])
+    }
+}
+
+fn parse_bool(value: &str) -> Result<bool> {
+    match value.to_ascii_lowercase().as_str() {
+        "true" | "1" => Ok(true),
+        "false" | "0" => Ok(false),
+        _ => bail!("{value:?} is not a boolean (true, false, 1, 0)"),
     }
 }
 
@@ -138,10 +241,28 @@ impl Trace {
         analysis::beat_period(&self.tip_w, self.step, carrier)
     }
 
-    fn with_capacity(step: f64, n: usize, n_omega_bar: f64, frequencies: Vec<f64>) -> Trace {
+    /// The recorded output `name` (the fixed ones or `Setup::record`'s).
+    pub fn series(&self, name: &str) -> Option<&[f64]> {
+        let fixed = match name {
+            "tip.w" => Some(&self.tip_w),
+            "tip.w_ddot" => Some(&self.tip_acc),
+            "root.M" => Some(&self.root_m),
+            "root.strain" => Some(&self.root_strain),
+            "tip.relDeflection" => Some(&self.rel_deflection),
+            _ => None,
+        };
+        fixed.map(Vec::as_slice).or_else(|| self.extra.iter().find(|(n, _)| n == name).map(|(_, v)| v.as_slice()))
+    }
+
+    /// Simulated time [s] from the first sample to the last.
+    pub fn duration(&self) -> f64 {
+        self.time.last().copied().unwrap_or(0.0) - self.time.first().copied().unwrap_or(0.0)
+    }
+
+    fn with_capacity(setup: &Setup, n: usize, n_omega_bar: f64, frequencies: Vec<f64>) -> Trace {
         let v = || Vec::with_capacity(n);
         Trace {
-            step,
+            step: setup.step,
             time: v(),
             tip_w: v(),
             tip_acc: v(),
@@ -150,16 +271,23 @@ impl Trace {
             rel_deflection: v(),
             frequencies,
             n_omega_bar,
+            rotor_f: 0.0,
+            blades: 0,
+            extra: setup.record.iter().map(|name| (name.clone(), v())).collect(),
+            stepping: Duration::ZERO,
         }
     }
 
-    fn push(&mut self, t: f64, out: &[f64; OUTPUTS.len()]) {
+    fn push(&mut self, t: f64, out: &[f64]) {
         self.time.push(t);
         self.tip_w.push(out[0]);
         self.tip_acc.push(out[1]);
         self.root_m.push(out[2]);
         self.root_strain.push(out[3]);
         self.rel_deflection.push(out[4]);
+        for ((_, series), &v) in self.extra.iter_mut().zip(&out[OUTPUTS.len()..]) {
+            series.push(v);
+        }
     }
 }
 
@@ -185,18 +313,39 @@ fn build(requested: &Path) -> Result<PathBuf> {
 }
 
 /// Forwards the FMU's logger messages (warnings and errors: they name the
-/// offending variable and value) to stderr.
+/// offending variable and value) to stderr, or, after [`capture_messages`],
+/// keeps them with the run of the instance that logged them.
 struct FmuLogger;
 static FMU_LOGGER: FmuLogger = FmuLogger;
+static CAPTURE: AtomicBool = AtomicBool::new(false);
+static MESSAGES: LazyLock<Mutex<HashMap<String, Vec<String>>>> = LazyLock::new(Default::default);
+
+/// From now on an FMU message goes into the error of its run, not to stderr
+/// (many runs in parallel would interleave there).
+pub fn capture_messages() {
+    CAPTURE.store(true, Ordering::Relaxed);
+}
+
+/// The messages kept per instance name (a poisoned lock still holds them).
+fn messages() -> std::sync::MutexGuard<'static, HashMap<String, Vec<String>>> {
+    MESSAGES.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
 
 impl log::Log for FmuLogger {
     fn enabled(&self, meta: &log::Metadata) -> bool {
         meta.level() <= log::Level::Warn
     }
     fn log(&self, record: &log::Record) {
-        if self.enabled(record.metadata()) {
-            eprintln!("TailBoom.fmu {}: {}", record.level(), record.args());
+        if !self.enabled(record.metadata()) {
+            return;
         }
+        if CAPTURE.load(Ordering::Relaxed) {
+            if let Some(kept) = messages().get_mut(record.target()) {
+                kept.push(format!("{}: {}", record.level(), record.args()));
+                return;
+            }
+        }
+        eprintln!("TailBoom.fmu {}: {}", record.level(), record.args());
     }
     fn flush(&self) {}
 }

@@ -8,6 +8,8 @@ pub struct Progress {
     bar: ProgressBar,
     started: Instant,
     visible: bool,
+    /// Never drawn: one run among many that share another bar.
+    silent: bool,
 }
 
 impl Progress {
@@ -18,7 +20,14 @@ impl Progress {
             .progress_chars("=> ");
         bar.set_style(style);
         bar.set_message(what.to_string());
-        Progress { bar, started: Instant::now(), visible: false }
+        Progress { bar, started: Instant::now(), visible: false, silent: false }
+    }
+
+    /// A bar that is never drawn.
+    pub fn silent() -> Progress {
+        let mut p = Progress::new("");
+        p.silent = true;
+        p
     }
 
     /// Adds `steps` to the total (several runs can share one bar).
@@ -32,7 +41,11 @@ impl Progress {
 
     pub fn inc(&mut self, steps: u64) {
         self.bar.inc(steps);
-        if !self.visible && self.bar.position().is_multiple_of(512) && self.started.elapsed() > Duration::from_secs(1) {
+        if !self.visible
+            && !self.silent
+            && self.bar.position().is_multiple_of(512)
+            && self.started.elapsed() > Duration::from_secs(1)
+        {
             self.bar.set_draw_target(ProgressDrawTarget::stderr());
             self.visible = true;
         }

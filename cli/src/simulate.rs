@@ -3,6 +3,8 @@
 
 use crate::load_history::LoadHistory;
 use crate::master::{Fmu, Setup, Trace};
+use crate::metrics::{self, MetricArgs};
+use crate::params::ParamArgs;
 use crate::plot::{self, Line, Panel, PALETTE};
 use crate::progress::Progress;
 use crate::{beam, BeamArgs, OutArgs};
@@ -25,6 +27,11 @@ pub struct SimulateArgs {
     /// Keep the built-in rotor load on together with --load
     #[arg(long)]
     pub rotor: bool,
+    /// Also count the rainflow cycles of --fatigue-output: damage per flight hour, life, fatigue_cycles.csv and plots
+    #[arg(long)]
+    pub fatigue: bool,
+    #[command(flatten)]
+    pub metrics: MetricArgs,
     #[command(flatten)]
     pub out: OutArgs,
 }
@@ -32,7 +39,7 @@ pub struct SimulateArgs {
 /// Options shared by every command that runs the FMU.
 #[derive(Args, Clone, Debug)]
 pub struct RunArgs {
-    /// Free-stream dynamic pressure q∞ [Pa] (DESIGN §5: q∞·S_F = 2790.7 N gives the paper's amplitudes)
+    /// Free-stream dynamic pressure q∞ [Pa] (q∞·S_F = 2790.7 N gives the paper's amplitudes)
     #[arg(long, default_value_t = RotorLoad::default().dynamic_pressure)]
     pub q_inf: f64,
     /// Fuselage reference area S_F [m²]
@@ -56,6 +63,8 @@ pub struct RunArgs {
     /// TailBoom.fmu to drive [default: target/fmu/TailBoom.fmu, packed with fmu-build if missing]
     #[arg(long)]
     pub fmu: Option<PathBuf>,
+    #[command(flatten)]
+    pub params: ParamArgs,
 }
 
 impl RunArgs {
@@ -76,6 +85,8 @@ impl RunArgs {
             rotor_f: self.rotor_f,
             duration: self.duration,
             step,
+            params: self.params.resolve()?,
+            record: Vec::new(),
         })
     }
 
@@ -91,11 +102,15 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let loads = args.load.as_deref().map(LoadHistory::read).transpose()?;
     let setup = args.run.setup(&args.beam, loads.is_none() || args.rotor)?;
     let fmu = args.run.open_fmu()?;
-    let trace = fmu.run(&setup, loads.as_ref(), &mut Progress::new("simulate"))?;
+    let curve = args.metrics.sn.curve()?;
+    let progress = &mut Progress::new("simulate");
+    let (trace, metrics) = metrics::run_case(&fmu, &setup, loads.as_ref(), &args.metrics, &curve, progress)?;
 
     std::fs::create_dir_all(&args.out.out).with_context(|| format!("creating {}", args.out.out.display()))?;
     let csv_path = args.out.out.join("simulate.csv");
     write_csv(&trace, &csv_path)?;
+    let metrics_path = args.out.out.join("metrics.csv");
+    write_metrics(&args.metrics.columns(), &metrics.fields, &metrics_path)?;
     let title = format!(
         "TailBoom.fmu: {}, {}, {} modes{}",
         args.beam.label()?,
@@ -110,8 +125,21 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let png_path = args.out.out.join("simulate.png");
     plot_trace(&trace, &title, &png_path)?;
     summary(&trace, &title);
-    println!("wrote {}\nwrote {}", csv_path.display(), png_path.display());
+    println!("wrote {}\nwrote {}\nwrote {}", csv_path.display(), png_path.display(), metrics_path.display());
+    if args.fatigue {
+        let output = &args.metrics.fatigue_output;
+        let series = trace.series(output).context("the fatigue output was not recorded")?;
+        crate::fatigue::report(series, Some(trace.duration()), &curve, &args.out.out, output)?;
+    }
     Ok(())
+}
+
+/// The one-row metrics.csv: the columns of a `sweep` row, from the same code.
+fn write_metrics(columns: &[String], fields: &[String], path: &Path) -> Result<()> {
+    let mut w = csv::Writer::from_path(path).with_context(|| format!("writing {}", path.display()))?;
+    w.write_record(columns)?;
+    w.write_record(fields)?;
+    w.flush().with_context(|| format!("writing {}", path.display()))
 }
 
 fn write_csv(trace: &Trace, path: &Path) -> Result<()> {

@@ -1,0 +1,223 @@
+//! `tailboom sweep`: many cases through TailBoom.fmu on local cores, one row
+//! of metrics per case in DIR/sweep.csv, and a resonance map over two swept
+//! parameters. A failing case becomes a row with its error; the rest go on.
+
+use crate::cases::Cases;
+use crate::master::{self, Fmu, Setup};
+use crate::metrics::{self, MetricArgs};
+use crate::progress::Progress;
+use crate::simulate::RunArgs;
+use crate::{sweep_map, BeamArgs, OutArgs};
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use std::collections::HashSet;
+use std::fs::OpenOptions;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+use tailboom_analysis::fatigue::SnCurve;
+
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    /// Cases: a CSV file with FMU parameter names as headers, one case per row (an empty cell keeps
+    /// the default), or a .toml file of [[case]] tables
+    #[arg(long, value_name = "FILE")]
+    pub cases: Option<PathBuf>,
+    /// A grid axis instead of --cases: NAME=LO:HI:COUNT or NAME=V1,V2,… (repeatable; the product of the axes)
+    #[arg(long, value_name = "NAME=SPEC")]
+    pub grid: Vec<String>,
+    /// Worker threads, each running its own FMU instance [default: all cores]
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// The two parameters of the resonance map (x,y) [default: the first two swept numeric columns]
+    #[arg(long, value_name = "X,Y")]
+    pub map: Option<String>,
+    /// The sweep.csv column drawn in the resonance map
+    #[arg(long, default_value = "peak_tip_w")]
+    pub map_metric: String,
+    #[command(flatten)]
+    pub beam: BeamArgs,
+    #[command(flatten)]
+    pub run: RunArgs,
+    #[command(flatten)]
+    pub metrics: MetricArgs,
+    #[command(flatten)]
+    pub out: OutArgs,
+}
+
+/// What the workers share.
+struct Job<'a> {
+    fmu: &'a Fmu,
+    base: Setup,
+    cases: &'a Cases,
+    args: &'a MetricArgs,
+    curve: SnCurve,
+    writer: Mutex<csv::Writer<std::fs::File>>,
+    stepping: Mutex<Duration>,
+}
+
+pub fn run(args: &SweepArgs) -> Result<()> {
+    let cases = match (&args.cases, args.grid.is_empty()) {
+        (Some(path), true) => Cases::read(path)?,
+        (None, false) => Cases::grid(&args.grid)?,
+        _ => bail!("give either --cases FILE or --grid NAME=SPEC axes"),
+    };
+    let fmu = args.run.open_fmu()?;
+    for name in &cases.columns {
+        fmu.parameter(name).with_context(|| format!("case column {name:?}"))?;
+    }
+    let header: Vec<String> =
+        cases.columns.iter().cloned().chain(args.metrics.columns()).chain(["error".into()]).collect();
+    std::fs::create_dir_all(&args.out.out).with_context(|| format!("creating {}", args.out.out.display()))?;
+    let path = args.out.out.join("sweep.csv");
+    let done = finished_cases(&path, &header, cases.columns.len())?;
+    let pending: Vec<usize> = (0..cases.rows.len()).filter(|&k| !done.contains(&cases.rows[k])).collect();
+    if !done.is_empty() {
+        println!(
+            "{}: {} cases already there, {} to run",
+            path.display(),
+            cases.rows.len() - pending.len(),
+            pending.len()
+        );
+    }
+    master::capture_messages();
+    let job = Job {
+        fmu: &fmu,
+        base: args.run.setup(&args.beam, true)?,
+        cases: &cases,
+        args: &args.metrics,
+        curve: args.metrics.sn.curve()?,
+        writer: Mutex::new(appender(&path, &header, done.is_empty())?),
+        stepping: Mutex::new(Duration::ZERO),
+    };
+    let threads = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads.max(1)).build()?;
+    let bar = bar(pending.len());
+    let started = Instant::now();
+    let failed: usize = pool.install(|| {
+        pending
+            .par_iter()
+            .map(|&k| job.case(k, &bar))
+            .collect::<Result<Vec<bool>>>()
+            .map(|f| f.iter().filter(|&&x| x).count())
+    })?;
+    let wall = started.elapsed();
+    bar.finish_and_clear();
+    drop(job.writer);
+    sort_rows(&path, &cases)?;
+    timing(pending.len(), failed, threads, wall, *job.stepping.lock().expect("timing lock"));
+    let png = args.out.out.join("sweep_map.png");
+    if sweep_map::draw(&path, &cases, args.map.as_deref(), &args.map_metric, &png)? {
+        println!("wrote {}", png.display());
+    }
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+impl Job<'_> {
+    /// Runs case `k` and writes its row; Ok(true) when the case failed.
+    fn case(&self, k: usize, bar: &ProgressBar) -> Result<bool> {
+        let mut setup = self.base.clone();
+        setup.params.extend(self.cases.params(k));
+        let result = metrics::run_case(self.fmu, &setup, None, self.args, &self.curve, &mut Progress::silent());
+        let mut row = self.cases.rows[k].clone();
+        let failed = match result {
+            Ok((trace, m)) => {
+                *self.stepping.lock().expect("timing lock") += trace.stepping;
+                row.extend(m.fields);
+                row.push(String::new());
+                false
+            }
+            Err(e) => {
+                row.extend(std::iter::repeat_n(String::new(), self.args.columns().len()));
+                row.push(format!("{e:#}").replace(['\n', '\r'], " "));
+                true
+            }
+        };
+        let mut w = self.writer.lock().expect("writer lock");
+        w.write_record(&row)?;
+        w.flush().context("writing sweep.csv")?; // a killed sweep resumes from here
+        bar.inc(1);
+        Ok(failed)
+    }
+}
+
+fn bar(cases: usize) -> ProgressBar {
+    let bar = ProgressBar::new(cases as u64);
+    let style = ProgressStyle::with_template("sweep [{bar:40}] {pos}/{len} cases, {per_sec}, {eta} left")
+        .expect("static template")
+        .progress_chars("=> ");
+    bar.set_style(style);
+    bar
+}
+
+/// The case values of the rows already in `path` (none if it does not exist).
+fn finished_cases(path: &Path, header: &[String], width: usize) -> Result<HashSet<Vec<String>>> {
+    if !path.exists() {
+        return Ok(HashSet::new());
+    }
+    let mut reader = csv::Reader::from_path(path).with_context(|| format!("reading {}", path.display()))?;
+    let found: Vec<String> = reader.headers()?.iter().map(str::to_string).collect();
+    if found != header {
+        bail!("{} holds another sweep (columns {found:?}): move it or choose another --out", path.display());
+    }
+    let mut done = HashSet::new();
+    for record in reader.records() {
+        done.insert(record?.iter().take(width).map(str::to_string).collect());
+    }
+    Ok(done)
+}
+
+fn appender(path: &Path, header: &[String], fresh: bool) -> Result<csv::Writer<std::fs::File>> {
+    let file = OpenOptions::new().create(true).append(!fresh).write(true).truncate(fresh).open(path);
+    let mut w = csv::Writer::from_writer(file.with_context(|| format!("opening {}", path.display()))?);
+    if fresh {
+        w.write_record(header)?;
+    }
+    Ok(w)
+}
+
+/// Rewrites `path` in case-file order (rows arrive as workers finish);
+/// rows of cases no longer in the file stay, after the others.
+fn sort_rows(path: &Path, cases: &Cases) -> Result<()> {
+    let mut reader = csv::Reader::from_path(path)?;
+    let header = reader.headers()?.clone();
+    let mut rows: Vec<csv::StringRecord> = reader.records().collect::<Result<_, _>>()?;
+    let width = cases.columns.len();
+    let order = |r: &csv::StringRecord| {
+        let key: Vec<&str> = r.iter().take(width).collect();
+        cases.rows.iter().position(|c| c.iter().map(String::as_str).eq(key.iter().copied())).unwrap_or(usize::MAX)
+    };
+    rows.sort_by_cached_key(order);
+    let tmp = path.with_extension("csv.tmp");
+    let mut w = csv::Writer::from_path(&tmp)?;
+    w.write_record(&header)?;
+    for r in &rows {
+        w.write_record(r)?;
+    }
+    w.flush()?;
+    std::fs::rename(&tmp, path).with_context(|| format!("replacing {}", path.display()))
+}
+
+fn timing(cases: usize, failed: usize, threads: usize, wall: Duration, stepping: Duration) {
+    if cases == 0 {
+        println!("nothing to run");
+        return;
+    }
+    let per_case = wall.as_secs_f64() * threads as f64 / cases as f64;
+    let ran = (cases - failed).max(1) as f64;
+    let sim = stepping.as_secs_f64() / ran;
+    println!(
+        "{cases} cases ({failed} failed) in {:.2} s on {threads} threads: {:.1} cases/s",
+        wall.as_secs_f64(),
+        cases as f64 / wall.as_secs_f64()
+    );
+    println!(
+        "  per case and thread: {:.2} ms, of which stepping the FMU {:.2} ms and the rest (instantiation, analysis, CSV) {:.2} ms",
+        1e3 * per_case,
+        1e3 * sim,
+        1e3 * (per_case - sim)
+    );
+}
