@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorLoad" guid="{c61f452a-ebac-a1ab-9ea8-5fe59a436ab5}" description="The main-rotor load on a helicopter tail boom of Batrakov et al. (2017), eq. (2): total and per-strip vertical load for TailBoom&apos;s inputs" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorLoad" guid="{9c199613-f05b-f7b9-afa3-1085160f770e}" description="The main-rotor load on a helicopter tail boom of Batrakov et al. (2017), eq. (2): total and per-strip vertical load for TailBoom&apos;s inputs" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorLoad" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -19,6 +19,18 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="rad/(N.m)">
+      <BaseUnit kg="-1" m="-2" s="2" rad="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>

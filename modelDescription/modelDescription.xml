@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TailBoom" guid="{3a1a0c59-c30a-e2c0-41e9-5d9173063397}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli cantilever (Batrakov et al. 2017), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TailBoom" guid="{c6497c15-3021-bfd3-131b-c1f14815db98}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli cantilever (Batrakov et al. 2017), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TailBoom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -19,6 +19,18 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="rad/(N.m)">
+      <BaseUnit kg="-1" m="-2" s="2" rad="1"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -321,16 +333,16 @@
     <ScalarVariable name="w[20]" valueReference="83" description="Deflection at the centre of strip 20 of 20, x = 39L/40" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="D" valueReference="84" description="Equivalent uniform boom diameter" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="D" valueReference="84" description="Boom diameter: the equivalent uniform one, or the root&apos;s when tapered" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="m_L" valueReference="85" description="Mass per unit length of the equivalent boom" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="m_L" valueReference="85" description="Mass per unit length (of the root section when tapered)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg/m"/>
     </ScalarVariable>
-    <ScalarVariable name="I" valueReference="86" description="Area moment of inertia (skin and stringers)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="I" valueReference="86" description="Area moment of inertia, skin and stringers (of the root section when tapered)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m4"/>
     </ScalarVariable>
-    <ScalarVariable name="EI" valueReference="87" description="Flexural rigidity" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="EI" valueReference="87" description="Flexural rigidity (of the root section when tapered)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m2"/>
     </ScalarVariable>
     <ScalarVariable name="t0" valueReference="88" description="Reference time L^2/sqrt(EI/m_L)" causality="calculatedParameter" variability="fixed" initial="calculated">
@@ -339,45 +351,132 @@
     <ScalarVariable name="NomegaBar" valueReference="89" description="Dimensionless blade-passage frequency N Omega t0" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="f[1]" valueReference="90" description="Natural frequency of mode 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[1]" valueReference="90" description="Natural frequency of bending mode 1 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[2]" valueReference="91" description="Natural frequency of mode 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[2]" valueReference="91" description="Natural frequency of bending mode 2 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[3]" valueReference="92" description="Natural frequency of mode 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[3]" valueReference="92" description="Natural frequency of bending mode 3 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[4]" valueReference="93" description="Natural frequency of mode 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[4]" valueReference="93" description="Natural frequency of bending mode 4 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[5]" valueReference="94" description="Natural frequency of mode 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[5]" valueReference="94" description="Natural frequency of bending mode 5 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[6]" valueReference="95" description="Natural frequency of mode 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[6]" valueReference="95" description="Natural frequency of bending mode 6 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[7]" valueReference="96" description="Natural frequency of mode 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[7]" valueReference="96" description="Natural frequency of bending mode 7 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[8]" valueReference="97" description="Natural frequency of mode 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[8]" valueReference="97" description="Natural frequency of bending mode 8 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[9]" valueReference="98" description="Natural frequency of mode 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[9]" valueReference="98" description="Natural frequency of bending mode 9 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[10]" valueReference="99" description="Natural frequency of mode 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[10]" valueReference="99" description="Natural frequency of bending mode 10 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="taper" valueReference="100" description="false: the equivalent uniform boom; true: tapered, D(x) = (1 + gamma)(D1 + (D2 - D1) x/L), the section formulas evaluated at each x" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[1].m" valueReference="101" description="Concentrated mass 1 on the boom axis (tail rotor, gearbox, fin...); 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[1].x" valueReference="102" description="Station of mass 1 from the root, 0 &lt; x &lt;= L (checked when the mass is present)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[1].J" valueReference="103" description="Rotary inertia of mass 1 about the bending axis (it resists the slope w&apos;)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[2].m" valueReference="104" description="Concentrated mass 2 on the boom axis (tail rotor, gearbox, fin...); 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[2].x" valueReference="105" description="Station of mass 2 from the root, 0 &lt; x &lt;= L (checked when the mass is present)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[2].J" valueReference="106" description="Rotary inertia of mass 2 about the bending axis (it resists the slope w&apos;)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[3].m" valueReference="107" description="Concentrated mass 3 on the boom axis (tail rotor, gearbox, fin...); 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[3].x" valueReference="108" description="Station of mass 3 from the root, 0 &lt; x &lt;= L (checked when the mass is present)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[3].J" valueReference="109" description="Rotary inertia of mass 3 about the bending axis (it resists the slope w&apos;)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[4].m" valueReference="110" description="Concentrated mass 4 on the boom axis (tail rotor, gearbox, fin...); 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[4].x" valueReference="111" description="Station of mass 4 from the root, 0 &lt; x &lt;= L (checked when the mass is present)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[4].J" valueReference="112" description="Rotary inertia of mass 4 about the bending axis (it resists the slope w&apos;)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.compliance" valueReference="113" description="Rotational flexibility of the root attachment, w&apos;(0) = c M(0); 0 = clamped" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/(N.m)" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[1].x" valueReference="114" description="Station of strain gauge 1, 0 &lt;= x &lt; L" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[2].x" valueReference="115" description="Station of strain gauge 2, 0 &lt;= x &lt; L" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[3].x" valueReference="116" description="Station of strain gauge 3, 0 &lt;= x &lt; L" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[4].x" valueReference="117" description="Station of strain gauge 4, 0 &lt;= x &lt; L" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.a_z" valueReference="118" description="Vertical acceleration of the root attachment (the fuselage&apos;s motion), up positive" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.alpha" valueReference="119" description="Angular (pitch) acceleration of the root attachment, positive raising the tip" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[1].M" valueReference="120" description="Bending moment at gauge 1 by force summation over the boom outboard of it" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[1].strain" valueReference="121" description="Bottom-fibre bending strain at gauge 1, (D(x)/2) M/EI(x), tension positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/m" displayUnit="µε"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[2].M" valueReference="122" description="Bending moment at gauge 2 by force summation over the boom outboard of it" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[2].strain" valueReference="123" description="Bottom-fibre bending strain at gauge 2, (D(x)/2) M/EI(x), tension positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/m" displayUnit="µε"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[3].M" valueReference="124" description="Bending moment at gauge 3 by force summation over the boom outboard of it" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[3].strain" valueReference="125" description="Bottom-fibre bending strain at gauge 3, (D(x)/2) M/EI(x), tension positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/m" displayUnit="µε"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[4].M" valueReference="126" description="Bending moment at gauge 4 by force summation over the boom outboard of it" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[4].strain" valueReference="127" description="Bottom-fibre bending strain at gauge 4, (D(x)/2) M/EI(x), tension positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/m" displayUnit="µε"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_total" valueReference="128" description="Mass of the boom with its concentrated masses" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="51" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="52" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="53" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="50" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
+      <Unknown index="51" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
+      <Unknown index="52" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
+      <Unknown index="53" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
@@ -409,14 +508,22 @@
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
+      <Unknown index="121" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
+      <Unknown index="122" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
+      <Unknown index="123" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
+      <Unknown index="124" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
+      <Unknown index="125" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
+      <Unknown index="126" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
+      <Unknown index="127" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
+      <Unknown index="128" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
@@ -448,22 +555,31 @@
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies="2 3 11"/>
-      <Unknown index="86" dependencies="2 3 4 5 6 7 8 10 11 12"/>
-      <Unknown index="87" dependencies="2 3 4 5 6 7 11 12"/>
-      <Unknown index="88" dependencies="2 3 4 5 6 7 9 11 12"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 20 21"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
+      <Unknown index="85" dependencies="2 3 11 101"/>
+      <Unknown index="86" dependencies="2 3 4 5 6 7 8 10 11 12 101"/>
+      <Unknown index="87" dependencies="2 3 4 5 6 7 11 12 101"/>
+      <Unknown index="88" dependencies="2 3 4 5 6 7 9 11 12 101"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 101"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 20 21 101"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

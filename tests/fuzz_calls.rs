@@ -892,6 +892,8 @@ fn load_of(loads: &tailboom::Loads, input: tailboom::fmi::variables::Input) -> f
         Input::Total => loads.total,
         Input::Tip => loads.tip,
         Input::Strip(i) => loads.strips[i],
+        Input::RootAcceleration => loads.root_motion[0],
+        Input::RootAngular => loads.root_motion[1],
     }
 }
 

@@ -50,7 +50,7 @@ fn structure(tip_mass: f64, taper: bool) -> Structure {
 /// Dimensionless ω̄ = √λ̄ of the first `count` modes.
 fn omega_bars(s: &Structure, mesh: Mesh, count: usize) -> Vec<f64> {
     let layout = s.layout(&BoomGeometry::default()).unwrap();
-    fe::modes(&layout, mesh, count).iter().map(|(l, _)| l.sqrt()).collect()
+    fe::modes(&layout, mesh, count).unwrap().iter().map(|(l, _)| l.sqrt()).collect()
 }
 
 #[test]
@@ -112,7 +112,7 @@ fn modes_are_orthonormal_under_the_full_mass_operator_and_orthogonal_under_stiff
     s.root_compliance = 2e-7;
     let geometry = BoomGeometry::default();
     let layout = s.layout(&geometry).unwrap();
-    let modes = fe::modes(&layout, Mesh::default(), 8);
+    let modes = fe::modes(&layout, Mesh::default(), 8).unwrap();
     let rule = GaussLegendre::new(40).unwrap();
     // Independent quadrature on pieces between the masses, from the section formulas.
     let pieces = [0.0, 1.7 / 4.0, 1.0];

@@ -175,19 +175,53 @@ impl Instance {
         self.simulation()?;
         self.phase = Phase::StepComplete;
         let sim = self.sim.as_ref().expect("built by simulation()");
-        let f: Vec<String> = sim.boom().frequencies().iter().map(|f| format!("{f:.3}")).collect();
-        let sec = &sim.boom().section;
-        self.log(
-            Status::Ok,
-            &format!(
-                "initialized at t = {} s: D = {:.4} m, m_L = {:.3} kg/m, EI = {:.4e} N.m2, modes at [{}] Hz",
+        let boom = sim.boom();
+        if !self.model.has_inputs {
+            // RotorLoad: a load source, with no boom of its own to report.
+            let rotor = &boom.config.rotor;
+            let message = format!(
+                "initialized at t = {} s: rotor at {} Hz, {} blades, load scale q_inf S_F alpha1 = {:.2} N",
                 self.start_time,
-                sec.diameter,
-                sec.mass_per_length,
-                sec.rigidity,
-                f.join(", ")
-            ),
+                rotor.frequency,
+                rotor.blades,
+                rotor.force_scale()
+            );
+            self.log(Status::Ok, &message);
+            return Ok(());
+        }
+        let f: Vec<String> = boom.frequencies().iter().map(|f| format!("{f:.3}")).collect();
+        let sec = &boom.section;
+        let modes = if boom.config.structure.is_uniform_clamped() { "closed-form" } else { "numerical" };
+        let message = format!(
+            "initialized at t = {} s: D = {:.4} m, m_L = {:.3} kg/m, EI = {:.4e} N.m2, m_total = {:.2} kg, \
+             {modes} modes at [{}] Hz",
+            self.start_time,
+            sec.diameter,
+            sec.mass_per_length,
+            sec.rigidity,
+            boom.rigid[0],
+            f.join(", ")
         );
+        let warnings: Vec<String> = boom
+            .near_rotor_orders()
+            .iter()
+            .map(|near| {
+                format!(
+                    "frequency placement: mode {} at {:.3} Hz is within {:.0} % of the {}/rev rotor order \
+                     ({:.3} Hz): margin {:+.1} %",
+                    near.mode,
+                    near.frequency,
+                    100.0 * crate::physics::boom::PLACEMENT_MARGIN,
+                    near.order,
+                    near.order_frequency,
+                    100.0 * near.margin
+                )
+            })
+            .collect();
+        self.log(Status::Ok, &message);
+        for w in &warnings {
+            self.log(Status::Warning, w);
+        }
         Ok(())
     }
 
@@ -265,11 +299,11 @@ impl Instance {
             retune |= self.check_settable(var, *value)?;
         }
         let before = retune.then(|| (vrs.iter().map(|vr| self.values[*vr as usize]).collect::<Vec<_>>(), self.loads));
-        let mut strips_changed = false;
+        let mut changed = Change::None;
         for (vr, value) in vrs.iter().zip(values) {
             self.values[*vr as usize] = Some(*value);
             match self.model.by_vr(*vr).expect("checked").role {
-                Role::Input(input) => strips_changed |= set_load(&mut self.loads, input, value.as_f64()),
+                Role::Input(input) => changed = changed.max(set_load(&mut self.loads, input, value.as_f64())),
                 _ if self.phase != Phase::StepComplete => self.sim = None,
                 _ => {}
             }
@@ -281,7 +315,7 @@ impl Instance {
                 return Err(refusal);
             }
         }
-        self.hold_loads(strips_changed);
+        self.hold_loads(changed);
         Ok(())
     }
 
@@ -293,18 +327,19 @@ impl Instance {
             return false;
         }
         self.values[vr as usize] = Some(Value::Real(x));
-        let strip = set_load(&mut self.loads, input, x);
-        self.hold_loads(strip);
+        let change = set_load(&mut self.loads, input, x);
+        self.hold_loads(change);
         true
     }
 
-    /// Hands the held loads to the boom, projecting the strips only if they changed.
-    fn hold_loads(&mut self, strips_changed: bool) {
+    /// Hands the held loads to the boom, projecting only what changed.
+    fn hold_loads(&mut self, change: Change) {
         if let Some(sim) = self.sim.as_mut() {
-            if strips_changed {
-                sim.set_loads(&self.loads);
-            } else {
-                sim.set_point_loads(self.loads.total, self.loads.tip);
+            match change {
+                Change::None => {}
+                Change::Point => sim.set_point_loads(self.loads.total, self.loads.tip),
+                Change::RootMotion => sim.set_root_motion(self.loads.root_motion),
+                Change::Strip => sim.set_loads(&self.loads),
             }
         }
     }
@@ -431,12 +466,16 @@ impl Instance {
         }
         let sim = self.simulation()?;
         let (tip, root) = sim.feedthrough(&delta);
+        let gauges = sim.gauge_feedthrough(&delta);
+        let strains: Vec<f64> = gauges.iter().zip(&sim.boom().gauges).map(|(m, g)| m * g.strain_per_moment).collect();
         for (vr, slot) in unknowns.iter().zip(out.iter_mut()) {
             *slot = match self.variable(*vr, Kind::Real)?.role {
                 Role::Output(Output::TipAcceleration) => tip,
                 Role::Output(Output::RootMoment) => root.moment,
                 Role::Output(Output::RootShear) => root.shear,
                 Role::Output(Output::RootStrain) => root.strain,
+                Role::Output(Output::GaugeMoment(k)) => gauges[k],
+                Role::Output(Output::GaugeStrain(k)) => strains[k],
                 Role::Output(_) => 0.0,
                 _ => return refuse(format!("{} is not an output", self.model.by_vr(*vr).expect("unknown").name)),
             };
@@ -528,6 +567,8 @@ fn output(sim: &Simulation, output: Output) -> f64 {
         Output::RelativeDeflection => sim.tip_deflection() / sim.boom().section.length,
         Output::Modal(n) => sim.state().q.get(n).copied().unwrap_or(0.0),
         Output::StripDeflection(i) => sim.strip_deflection(i),
+        Output::GaugeMoment(k) => sim.gauge_moment(k),
+        Output::GaugeStrain(k) => sim.gauge_strain(k),
         Output::RotorTotal => sim.boom().config.rotor.on_strips(sim.boom().section.length, sim.time()).0,
         Output::RotorStrip(i) => sim.boom().config.rotor.on_strips(sim.boom().section.length, sim.time()).1[i],
     }
@@ -543,10 +584,8 @@ fn derived(boom: &crate::physics::boom::Boom, derived: Derived) -> f64 {
         Derived::Rigidity => sec.rigidity,
         Derived::TimeScale => sec.t0,
         Derived::BladeFrequency => boom.n_omega_bar(),
-        Derived::Frequency(n) => {
-            let a = crate::physics::modes::root(n + 1, boom.config.roots);
-            a * a / sec.t0 / std::f64::consts::TAU
-        }
+        Derived::Frequency(n) => boom.spectrum[n],
+        Derived::TotalMass => boom.rigid[0],
     }
 }
 
@@ -558,17 +597,29 @@ fn finite_state(sim: &Simulation) -> bool {
     state.q.iter().chain(&state.q_dot).all(|x| x.is_finite()) && (!sim.is_ramping() || loads().all(|x| x.is_finite()))
 }
 
-/// Sets one load input; true when it was a strip load.
-fn set_load(loads: &mut Loads, input: Input, value: f64) -> bool {
+/// What a change of inputs asks the boom to project again, least first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Change {
+    None,
+    Point,
+    RootMotion,
+    Strip,
+}
+
+/// Sets one load input and says which kind it was.
+fn set_load(loads: &mut Loads, input: Input, value: f64) -> Change {
     match input {
         Input::Total => loads.total = value,
         Input::Tip => loads.tip = value,
-        Input::Strip(i) => {
-            loads.strips[i] = value;
-            return true;
-        }
+        Input::RootAcceleration => loads.root_motion[0] = value,
+        Input::RootAngular => loads.root_motion[1] = value,
+        Input::Strip(i) => loads.strips[i] = value,
     }
-    false
+    match input {
+        Input::Total | Input::Tip => Change::Point,
+        Input::RootAcceleration | Input::RootAngular => Change::RootMotion,
+        Input::Strip(_) => Change::Strip,
+    }
 }
 
 fn load_of(loads: &Loads, input: Input) -> f64 {
@@ -576,6 +627,8 @@ fn load_of(loads: &Loads, input: Input) -> f64 {
         Input::Total => loads.total,
         Input::Tip => loads.tip,
         Input::Strip(i) => loads.strips[i],
+        Input::RootAcceleration => loads.root_motion[0],
+        Input::RootAngular => loads.root_motion[1],
     }
 }
 

@@ -4,6 +4,7 @@
 
 use super::model::TAIL_BOOM;
 use crate::physics::boom::{BoomConfig, MAX_MODES};
+use crate::physics::structure::{GAUGES, MASSES};
 use crate::error::ParamError;
 use crate::physics::load::{LoadShape, STRIPS};
 use crate::physics::modes::Roots;
@@ -49,6 +50,9 @@ pub enum Input {
     Total,
     Strip(usize),
     Tip,
+    /// The root's vertical acceleration a_z and angular acceleration α.
+    RootAcceleration,
+    RootAngular,
 }
 
 /// Quantities computed from the simulated boom (and its rotor load).
@@ -63,6 +67,9 @@ pub enum Output {
     RelativeDeflection,
     Modal(usize),
     StripDeflection(usize),
+    /// Bending moment and strain at gauge k.
+    GaugeMoment(usize),
+    GaugeStrain(usize),
     /// RotorLoad: the total rotor load and its per-strip average.
     RotorTotal,
     RotorStrip(usize),
@@ -71,7 +78,15 @@ pub enum Output {
 impl Output {
     /// Whether the output feeds through from the inputs within a step.
     pub fn has_feedthrough(self) -> bool {
-        matches!(self, Output::TipAcceleration | Output::RootMoment | Output::RootShear | Output::RootStrain)
+        matches!(
+            self,
+            Output::TipAcceleration
+                | Output::RootMoment
+                | Output::RootShear
+                | Output::RootStrain
+                | Output::GaugeMoment(_)
+                | Output::GaugeStrain(_)
+        )
     }
 }
 
@@ -85,6 +100,7 @@ pub enum Derived {
     TimeScale,
     BladeFrequency,
     Frequency(usize),
+    TotalMass,
 }
 
 /// How a parameter value enters the [`BoomConfig`].
@@ -114,6 +130,7 @@ pub enum Depends {
     TimeScale,
     BladeFrequency,
     Frequencies,
+    TotalMass,
     /// Outputs with feedthrough at the start: every input and load parameter.
     Loads,
     /// RotorLoad's outputs: its own parameters.
@@ -309,6 +326,7 @@ pub(super) fn tail_boom() -> Vec<Variable> {
     inputs(&mut b);
     outputs(&mut b);
     calculated(&mut b);
+    real_boom(&mut b);
     b.0
 }
 
@@ -544,16 +562,16 @@ fn outputs(b: &mut Builder) {
 }
 
 fn calculated(b: &mut Builder) {
-    b.calculated("D", Some("m"), Derived::Diameter, Depends::Diameter, "Equivalent uniform boom diameter");
+    b.calculated("D", Some("m"), Derived::Diameter, Depends::Diameter, "Boom diameter: the equivalent uniform one, or the root's when tapered");
     b.calculated(
         "m_L",
         Some("kg/m"),
         Derived::MassPerLength,
         Depends::Mass,
-        "Mass per unit length of the equivalent boom",
+        "Mass per unit length (of the root section when tapered)",
     );
-    b.calculated("I", Some("m4"), Derived::Inertia, Depends::Inertia, "Area moment of inertia (skin and stringers)");
-    b.calculated("EI", Some("N.m2"), Derived::Rigidity, Depends::Rigidity, "Flexural rigidity");
+    b.calculated("I", Some("m4"), Derived::Inertia, Depends::Inertia, "Area moment of inertia, skin and stringers (of the root section when tapered)");
+    b.calculated("EI", Some("N.m2"), Derived::Rigidity, Depends::Rigidity, "Flexural rigidity (of the root section when tapered)");
     b.calculated("t0", Some("s"), Derived::TimeScale, Depends::TimeScale, "Reference time L^2/sqrt(EI/m_L)");
     b.calculated(
         "NomegaBar",
@@ -568,7 +586,7 @@ fn calculated(b: &mut Builder) {
             Some("Hz"),
             Derived::Frequency(n),
             Depends::Frequencies,
-            format!("Natural frequency of mode {}", n + 1),
+            format!("Natural frequency of bending mode {} (closed form, or numerical for a tapered, loaded or flexibly held boom)", n + 1),
         );
     }
 }
@@ -576,7 +594,13 @@ fn calculated(b: &mut Builder) {
 impl Depends {
     /// Names of the knowns this initial unknown depends on.
     pub fn names(self) -> Vec<&'static str> {
-        const DIAMETER: &[&str] = &["D1", "D2", "gamma"];
+        const DIAMETER: &[&str] = &["D1", "D2", "gamma", "taper"];
+        const STRUCTURE: &[&str] = &[
+            "mass[1].m", "mass[1].x", "mass[1].J", "mass[2].m", "mass[2].x", "mass[2].J",
+            "mass[3].m", "mass[3].x", "mass[3].J", "mass[4].m", "mass[4].x", "mass[4].J",
+            "root.compliance",
+        ];
+        const GAUGE_STATIONS: &[&str] = &["gauge[1].x", "gauge[2].x", "gauge[3].x", "gauge[4].x"];
         const SECTION: &[&str] = &["delta", "delta_s", "L_s", "N_s", "paperSection"];
         const MASS: &[&str] = &["rho_b", "m_c"];
         const ROTOR: &[&str] = &["rotor.f", "rotor.N"];
@@ -600,8 +624,9 @@ impl Depends {
             Depends::Rigidity => &[DIAMETER, SECTION, &["E"]],
             Depends::TimeScale => &[&["L"], DIAMETER, SECTION, MASS, &["E"]],
             Depends::BladeFrequency => &[&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR],
-            Depends::Frequencies => &[&["L"], DIAMETER, SECTION, MASS, &["E"], &["paperRoots"]],
-            Depends::Loads => &[&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR, LOADS],
+            Depends::Frequencies => &[&["L"], DIAMETER, SECTION, MASS, &["E"], &["paperRoots"], STRUCTURE],
+            Depends::TotalMass => &[&["L"], DIAMETER, SECTION, MASS, STRUCTURE],
+            Depends::Loads => &[&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR, LOADS, STRUCTURE, GAUGE_STATIONS],
             Depends::RotorLoad => &[
                 &["L", "q_inf", "S_F", "rotor.f", "rotor.N", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3"],
                 &["rotor.phase"],
@@ -614,3 +639,116 @@ impl Depends {
         names
     }
 }
+
+/// The real boom: taper, concentrated masses, root flexibility, the
+/// fuselage's motion at the root, and strain gauges. Appended to the table so
+/// that the paper boom's value references stay as they were.
+fn real_boom(b: &mut Builder) {
+    b.parameter(
+        "taper",
+        Value::Boolean(false),
+        |c, v| Ok(c.structure.taper = boolean(v)),
+        "false: the equivalent uniform boom; true: tapered, D(x) = (1 + gamma)(D1 + (D2 - D1) x/L), \
+         the section formulas evaluated at each x",
+    );
+    for k in 0..MASSES {
+        let n = k + 1;
+        b.real_parameter(
+            &format!("mass[{n}].m"),
+            Some("kg"),
+            0.0,
+            MASS_SETTERS[k][0],
+            &format!("Concentrated mass {n} on the boom axis (tail rotor, gearbox, fin...); 0 = none"),
+        )
+        .min = Some(0.0);
+        b.real_parameter(
+            &format!("mass[{n}].x"),
+            Some("m"),
+            4.0,
+            MASS_SETTERS[k][1],
+            &format!("Station of mass {n} from the root, 0 < x <= L (checked when the mass is present)"),
+        );
+        b.real_parameter(
+            &format!("mass[{n}].J"),
+            Some("kg.m2"),
+            0.0,
+            MASS_SETTERS[k][2],
+            &format!("Rotary inertia of mass {n} about the bending axis (it resists the slope w')"),
+        )
+        .min = Some(0.0);
+    }
+    b.real_parameter(
+        "root.compliance",
+        Some("rad/(N.m)"),
+        0.0,
+        |c, v| Ok(c.structure.root_compliance = real(v)),
+        "Rotational flexibility of the root attachment, w'(0) = c M(0); 0 = clamped",
+    )
+    .min = Some(0.0);
+    for (k, x) in [0.5, 1.0, 2.0, 3.0].into_iter().enumerate() {
+        let doc = format!("Station of strain gauge {}, 0 <= x < L", k + 1);
+        b.real_parameter(&format!("gauge[{}].x", k + 1), Some("m"), x, GAUGE_SETTERS[k], &doc);
+    }
+    root_motion_inputs(b);
+    for k in 0..GAUGES {
+        let n = k + 1;
+        let doc = format!("Bending moment at gauge {n} by force summation over the boom outboard of it");
+        b.output(format!("gauge[{n}].M"), "N.m", None, Output::GaugeMoment(k), doc);
+        let doc = format!("Bottom-fibre bending strain at gauge {n}, (D(x)/2) M/EI(x), tension positive");
+        b.output(format!("gauge[{n}].strain"), "m/m", Some("µε"), Output::GaugeStrain(k), doc);
+    }
+    b.calculated(
+        "m_total",
+        Some("kg"),
+        Derived::TotalMass,
+        Depends::TotalMass,
+        "Mass of the boom with its concentrated masses",
+    );
+}
+
+fn root_motion_inputs(b: &mut Builder) {
+    let v = b.push(
+        "root.a_z",
+        Kind::Real,
+        Role::Input(Input::RootAcceleration),
+        "Vertical acceleration of the root attachment (the fuselage's motion), up positive",
+    );
+    v.unit = Some("m/s2");
+    v.start = Some(Value::Real(0.0));
+    let v = b.push(
+        "root.alpha",
+        Kind::Real,
+        Role::Input(Input::RootAngular),
+        "Angular (pitch) acceleration of the root attachment, positive raising the tip",
+    );
+    v.unit = Some("rad/s2");
+    v.start = Some(Value::Real(0.0));
+}
+
+fn set_mass<const K: usize>(c: &mut BoomConfig, v: Value) -> Result<(), ParamError> {
+    c.structure.masses[K].mass = real(v);
+    Ok(())
+}
+
+fn set_station<const K: usize>(c: &mut BoomConfig, v: Value) -> Result<(), ParamError> {
+    c.structure.masses[K].station = real(v);
+    Ok(())
+}
+
+fn set_rotary<const K: usize>(c: &mut BoomConfig, v: Value) -> Result<(), ParamError> {
+    c.structure.masses[K].rotary = real(v);
+    Ok(())
+}
+
+fn set_gauge<const K: usize>(c: &mut BoomConfig, v: Value) -> Result<(), ParamError> {
+    c.gauges[K] = real(v);
+    Ok(())
+}
+
+const MASS_SETTERS: [[Apply; 3]; MASSES] = [
+    [set_mass::<0>, set_station::<0>, set_rotary::<0>],
+    [set_mass::<1>, set_station::<1>, set_rotary::<1>],
+    [set_mass::<2>, set_station::<2>, set_rotary::<2>],
+    [set_mass::<3>, set_station::<3>, set_rotary::<3>],
+];
+const GAUGE_SETTERS: [Apply; GAUGES] = [set_gauge::<0>, set_gauge::<1>, set_gauge::<2>, set_gauge::<3>];

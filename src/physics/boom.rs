@@ -121,7 +121,7 @@ impl Boom {
         let layout = config.structure.layout(&config.geometry)?;
         validate(&config, layout.reference.length)?;
         let harmonics = if config.rotor.enabled { config.rotor.harmonics() } else { Vec::new() };
-        let (spectrum, shapes) = basis(&config, &layout);
+        let (spectrum, shapes) = basis(&config, &layout)?;
         let section = layout.reference.clone();
         let modes = shapes
             .into_iter()
@@ -156,19 +156,58 @@ impl Boom {
     }
 }
 
+/// Frequency margin to a rotor order below which a mode is flagged.
+pub const PLACEMENT_MARGIN: f64 = 0.10;
+
+/// A mode close to a rotor order: resonance risk.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NearOrder {
+    /// Mode number, from 1.
+    pub mode: usize,
+    /// Its natural frequency [Hz].
+    pub frequency: f64,
+    /// The rotor order (per rev) and its frequency [Hz].
+    pub order: u32,
+    pub order_frequency: f64,
+    /// (f_mode − f_order)/f_order.
+    pub margin: f64,
+}
+
+impl Boom {
+    /// The kept modes within ±10 % of the main rotor's 1/rev, N/rev or 2N/rev.
+    pub fn near_rotor_orders(&self) -> Vec<NearOrder> {
+        let rotor = &self.config.rotor;
+        let orders = [1, rotor.blades, 2 * rotor.blades];
+        let mut near = Vec::new();
+        for (n, frequency) in self.frequencies().into_iter().enumerate() {
+            for order in orders {
+                let order_frequency = f64::from(order) * rotor.frequency;
+                let margin = (frequency - order_frequency) / order_frequency;
+                if margin.abs() <= PLACEMENT_MARGIN {
+                    near.push(NearOrder { mode: n + 1, frequency, order, order_frequency, margin });
+                }
+            }
+        }
+        near
+    }
+}
+
 /// The first MAX_MODES natural frequencies [Hz], and the kept modes' ω and
 /// shapes: in closed form for the uniform clamped boom, numerically otherwise.
-fn basis(config: &BoomConfig, layout: &Layout) -> (Vec<f64>, Vec<(f64, Shape)>) {
+fn basis(config: &BoomConfig, layout: &Layout) -> Result<(Vec<f64>, Vec<(f64, Shape)>), ParamError> {
     let t0 = layout.reference.t0;
     if config.structure.is_uniform_clamped() {
         let spectrum = (1..=MAX_MODES).map(|n| crate::physics::modes::root(n, config.roots)).map(|a| a * a / t0 / TAU);
-        let shapes = (1..=config.modes).map(|n| ModeShape::nth(n, config.roots)).map(|s| (s.omega_bar() / t0, Shape::Cantilever(s)));
-        return (spectrum.collect(), shapes.collect());
+        let shapes = (1..=config.modes)
+            .map(|n| ModeShape::nth(n, config.roots))
+            .map(|s| (s.omega_bar() / t0, Shape::Cantilever(s)));
+        return Ok((spectrum.collect(), shapes.collect()));
     }
-    let modes = fe::modes(layout, Mesh::default(), MAX_MODES);
+    let why = "the boom's element model is singular or overflows: check the masses, their inertias and the root compliance";
+    let modes = fe::modes(layout, Mesh::default(), MAX_MODES).ok_or_else(|| ParamError::new("taper", 0.0, why))?;
     let spectrum = modes.iter().map(|(lambda, _)| lambda.sqrt() / t0 / TAU).collect();
     let shapes = modes.into_iter().take(config.modes).map(|(lambda, m)| (lambda.sqrt() / t0, Shape::Numerical(m)));
-    (spectrum, shapes.collect())
+    Ok((spectrum, shapes.collect()))
 }
 
 fn validate(config: &BoomConfig, length: f64) -> Result<(), ParamError> {

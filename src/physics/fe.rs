@@ -153,8 +153,9 @@ fn legendre(xi: f64, n: usize) -> Vec<f64> {
 
 /// The lowest `count` modes of a boom: dimensionless eigenvalues
 /// λ̄ = ω̄² (ω = ω̄/t0 of the root section) and shapes normalised by the full
-/// mass operator, ∫ρφ² + Σ μ φ(x̄_k)² + Σ j φ′(x̄_k)² = 1.
-pub fn modes(layout: &Layout, mesh: Mesh, count: usize) -> Vec<(f64, ElementMode)> {
+/// mass operator, ∫ρφ² + Σ μ φ(x̄_k)² + Σ j φ′(x̄_k)² = 1. None when
+/// extreme parameters make the matrices non-finite or singular.
+pub fn modes(layout: &Layout, mesh: Mesh, count: usize) -> Option<Vec<(f64, ElementMode)>> {
     let elements = Arc::new(partition(layout, mesh));
     let dofs = Dofs::new(&elements, layout.root_spring.is_some());
     let (k, m) = assemble(layout, &elements, &dofs);
@@ -163,28 +164,34 @@ pub fn modes(layout: &Layout, mesh: Mesh, count: usize) -> Vec<(f64, ElementMode
     let scale = DVector::from_fn(n, |i, _| 1.0 / k[(i, i)].sqrt());
     let ks = DMatrix::from_fn(n, n, |i, j| scale[i] * k[(i, j)] * scale[j]);
     let ms = DMatrix::from_fn(n, n, |i, j| scale[i] * m[(i, j)] * scale[j]);
-    let chol = ks.cholesky().expect("the stiffness of a supported boom is positive definite");
-    let l = chol.l();
-    let a = l.solve_lower_triangular(&ms).expect("L is regular");
-    let c = l.solve_lower_triangular(&a.transpose()).expect("L is regular");
+    if !ks.iter().chain(ms.iter()).all(|x| x.is_finite()) {
+        return None;
+    }
+    let l = ks.cholesky()?.l();
+    let a = l.solve_lower_triangular(&ms)?;
+    let c = l.solve_lower_triangular(&a.transpose())?;
     let c = (&c + c.transpose()) * 0.5;
+    if !c.iter().all(|x| x.is_finite()) {
+        return None;
+    }
     let eigen = SymmetricEigen::new(c);
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&i, &j| eigen.eigenvalues[j].total_cmp(&eigen.eigenvalues[i]));
     let lt = l.transpose();
-    order
-        .into_iter()
-        .take(count.min(n))
-        .enumerate()
-        .map(|(index, i)| {
-            let z = lt.solve_upper_triangular(&eigen.eigenvectors.column(i).into_owned()).expect("L is regular");
-            let x = z.component_mul(&scale);
-            let lambda = (x.transpose() * &k * &x)[0] / (x.transpose() * &m * &x)[0];
-            let norm = (x.transpose() * &m * &x)[0].sqrt();
-            let mode = ElementMode { elements: elements.clone(), coefficients: dofs.scatter(&x, 1.0 / norm) };
-            (lambda, oriented(mode, index + 1))
-        })
-        .collect()
+    let mut modes = Vec::with_capacity(count);
+    for (index, i) in order.into_iter().take(count.min(n)).enumerate() {
+        let z = lt.solve_upper_triangular(&eigen.eigenvectors.column(i).into_owned())?;
+        let x = z.component_mul(&scale);
+        // The Rayleigh quotient: second-order accurate in the eigenvector.
+        let mass = (x.transpose() * &m * &x)[0];
+        let lambda = (x.transpose() * &k * &x)[0] / mass;
+        if !(lambda.is_finite() && lambda > 0.0 && mass > 0.0) {
+            return None;
+        }
+        let mode = ElementMode { elements: elements.clone(), coefficients: dofs.scatter(&x, 1.0 / mass.sqrt()) };
+        modes.push((lambda, oriented(mode, index + 1)));
+    }
+    Some(modes)
 }
 
 /// The sign convention of the closed-form cantilever modes: φ_n(1) has the

@@ -89,6 +89,10 @@ impl Structure {
             })
             .collect();
         let root_spring = (self.root_compliance > 0.0).then(|| length / (self.root_compliance * ei_ref));
+        if let Some(k) = root_spring.filter(|k| !k.is_finite()) {
+            let why = format!("gives a root spring of {k} N.m/rad: use 0 for a clamped root");
+            return Err(ParamError::new("root.compliance", self.root_compliance, why));
+        }
         Ok(Layout {
             geometry: self.taper.then(|| geometry.clone()),
             density: [1.0, tip.mass_per_length / m_ref - 1.0],
