@@ -15,6 +15,11 @@ echo "== pack target/fmu/TailBoom.fmu"
 cargo run --release -p fmu-build
 cargo build --release --example physics_trace
 
+echo "== tailboom CLI in release (the fatigue peer and Dask tests drive it)"
+cargo build --release -p tailboom-cli
+# an older .venv may predate the fatigue and Dask test dependencies
+.venv/bin/python -c "import rainflow, distributed" 2>/dev/null || .venv/bin/pip install -q -r tests/python/requirements.txt
+
 echo "== Python masters (fmpy, libcosimpy, fmutool)"
 .venv/bin/python -m pytest -q tests/python
 
