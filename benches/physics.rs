@@ -1,8 +1,9 @@
 //! ns per step of the physics core: 1, 4, 10 modes; a new F_z every step,
-//! all 20 strip loads every step, or the built-in rotor load.
+//! all 20 strip loads every step, or the built-in rotor load; the same on
+//! the real boom (numerical modes), and the cost of computing its modes.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
-use tailboom::{BoomConfig, Loads, Simulation};
+use tailboom::{Boom, BoomConfig, Loads, PointMass, Simulation};
 
 const H: f64 = 1e-3;
 
@@ -10,6 +11,48 @@ fn sim(modes: usize, rotor: bool) -> Simulation {
     let mut config = BoomConfig { modes, ..BoomConfig::default() };
     config.rotor.enabled = rotor;
     Simulation::new(config).unwrap()
+}
+
+/// Tapered, a 30 kg tail rotor and gearbox at the tip, a 10 kg intermediate
+/// gearbox at 2.6 m, a flexible root.
+fn real_boom(modes: usize) -> BoomConfig {
+    let mut c = BoomConfig { modes, ..BoomConfig::default() };
+    c.structure.taper = true;
+    c.structure.masses[0] = PointMass { mass: 30.0, station: 4.0, rotary: 3.0 };
+    c.structure.masses[1] = PointMass { mass: 10.0, station: 2.6, rotary: 0.2 };
+    c.structure.root_compliance = 1e-7;
+    c
+}
+
+fn real_boom_modes(c: &mut Criterion) {
+    c.bench_function("modes/real boom, 10 modes", |b| b.iter(|| Boom::new(black_box(real_boom(10))).unwrap()));
+    c.bench_function("modes/paper boom, 10 modes", |b| {
+        b.iter(|| Boom::new(black_box(BoomConfig { modes: 10, ..BoomConfig::default() })).unwrap())
+    });
+    let mut group = c.benchmark_group("step real boom");
+    for modes in [4, 10] {
+        group.bench_with_input(BenchmarkId::new("F_z", modes), &modes, |b, &n| {
+            let mut s = Simulation::new(real_boom(n)).unwrap();
+            let mut total = 0.0;
+            b.iter(|| {
+                total += 1.0;
+                s.set_point_loads(black_box(total), 0.0);
+                s.step(H);
+                black_box(s.tip_deflection())
+            })
+        });
+        group.bench_with_input(BenchmarkId::new("F_z and root.a_z", modes), &modes, |b, &n| {
+            let mut s = Simulation::new(real_boom(n)).unwrap();
+            let mut total = 0.0;
+            b.iter(|| {
+                total += 1.0;
+                s.set_point_loads_and_root_motion(black_box(total), 0.0, [black_box(1e-3 * total), 0.0]);
+                s.step(H);
+                black_box(s.tip_deflection())
+            })
+        });
+    }
+    group.finish();
 }
 
 fn steps(c: &mut Criterion) {
@@ -52,6 +95,6 @@ criterion_group! {
     name = benches;
     config = Criterion::default().warm_up_time(std::time::Duration::from_millis(500))
         .measurement_time(std::time::Duration::from_secs(2));
-    targets = steps
+    targets = steps, real_boom_modes
 }
 criterion_main!(benches);

@@ -1166,6 +1166,7 @@ fn extreme_finite_values_never_give_non_finite_outputs() {
         .collect();
     let mut refused_at_exit = 0;
     let mut refused_reads = 0;
+    let mut refused_steps = 0;
     for var in
         table().iter().filter(|v| v.kind == Kind::Real && matches!(v.role, Role::Parameter { .. } | Role::Input(_)))
     {
@@ -1183,8 +1184,23 @@ fn extreme_finite_values_never_give_non_finite_outputs() {
                     continue;
                 }
             }
+            // An input whose modal weight exceeds 1 (root.alpha: L ∫x̄φ) can
+            // overflow the step itself: that is refused, as an overflow.
+            let mut overflowed = false;
             for k in 0..3 {
-                assert_eq!(fmu.step(fmu.time(), [1e-3, 0.5, 1e3][k]), OK, "{name}");
+                match fmu.step(fmu.time(), [1e-3, 0.5, 1e3][k]) {
+                    OK => {}
+                    status => {
+                        assert_eq!(status, ERROR, "{name}");
+                        fmu.logged(&["fmi2DoStep", "overflowed"]);
+                        overflowed = true;
+                        break;
+                    }
+                }
+            }
+            if overflowed {
+                refused_steps += 1;
+                continue;
             }
             for out in &outputs {
                 match fmu.get_real(&[out]) {
@@ -1203,7 +1219,7 @@ fn extreme_finite_values_never_give_non_finite_outputs() {
             fmu.free_state(s);
         }
     }
-    assert!(refused_at_exit > 0 && refused_reads > 0, "{refused_at_exit} {refused_reads}");
+    assert!(refused_at_exit > 0 && refused_reads > 0, "{refused_at_exit} {refused_reads} {refused_steps}");
     // The specific message for a parameter that overflows the beam data.
     let fmu = Fmu::new("extreme-L");
     assert_eq!(fmu.set_real(&[("L", 1e308)]), OK);

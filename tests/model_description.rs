@@ -68,5 +68,6 @@ fn outputs_feed_through_only_where_the_physics_does() {
     assert_eq!(outputs.matches("<Unknown").count(), count);
     let with_inputs =
         outputs.lines().filter(|l| l.contains("dependencies=\"") && !l.contains("dependencies=\"\"")).count();
-    assert_eq!(with_inputs, 4, "tip.w_ddot, root.M, root.Q, root.strain feed through");
+    let gauges = 2 * tailboom::GAUGES;
+    assert_eq!(with_inputs, 4 + gauges, "tip.w_ddot, root.M, root.Q, root.strain and gauge[k].M, .strain feed through");
 }

@@ -139,7 +139,10 @@ fn modes_are_orthonormal_under_the_full_mass_operator_and_orthogonal_under_stiff
             // Relative to √(K_ii K_jj) = √(λ_i λ_j): the cosine of the stiffness angle.
             let k_expected = if i == j { *li } else { 0.0 };
             let scale = (li * lj).sqrt();
-            assert!((stiffness - k_expected).abs() < 1e-10 * scale, "stiffness ({i}, {j}) = {stiffness:e} vs {k_expected}");
+            assert!(
+                (stiffness - k_expected).abs() < 1e-10 * scale,
+                "stiffness ({i}, {j}) = {stiffness:e} vs {k_expected}"
+            );
         }
     }
 }

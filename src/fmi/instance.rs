@@ -338,7 +338,10 @@ impl Instance {
             match change {
                 Change::None => {}
                 Change::Point => sim.set_point_loads(self.loads.total, self.loads.tip),
-                Change::RootMotion => sim.set_root_motion(self.loads.root_motion),
+                Change::RootMotion => {
+                    let loads = &self.loads;
+                    sim.set_point_loads_and_root_motion(loads.total, loads.tip, loads.root_motion)
+                }
                 Change::Strip => sim.set_loads(&self.loads),
             }
         }
@@ -597,7 +600,8 @@ fn finite_state(sim: &Simulation) -> bool {
     state.q.iter().chain(&state.q_dot).all(|x| x.is_finite()) && (!sim.is_ramping() || loads().all(|x| x.is_finite()))
 }
 
-/// What a change of inputs asks the boom to project again, least first.
+/// What a change of inputs asks the boom to project again, least first;
+/// each includes the ones before it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 enum Change {
     None,

@@ -203,9 +203,10 @@ impl Simulation {
         self.ramping = *rates != Loads::default();
     }
 
-    /// Holds a new root motion (a_z, α), the loads unchanged.
-    pub fn set_root_motion(&mut self, motion: [f64; 2]) {
-        self.state.loads.root_motion = motion;
+    /// Holds new point loads and root motion (a_z, α), strip loads unchanged.
+    pub fn set_point_loads_and_root_motion(&mut self, total: f64, tip: f64, motion: [f64; 2]) {
+        let loads = &mut self.state.loads;
+        (loads.total, loads.tip, loads.root_motion) = (total, tip, motion);
         self.force.update_base(&self.boom.modes, &self.state.loads);
         self.stale.set(true);
     }

@@ -1,0 +1,137 @@
+//! The real boom through the packed TailBoom.fmu in the `fmi` crate: its
+//! parameters reach the physics, the root motion and gauges feed through
+//! exactly, and states round-trip.
+
+mod common;
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::traits::FmiImport;
+use tailboom::{BoomConfig, Loads, PointMass, Simulation};
+
+fn import() -> Fmi2Import {
+    fmi::import::from_path(common::packed_fmu()).expect("import TailBoom.fmu")
+}
+
+fn vr(import: &Fmi2Import, name: &str) -> u32 {
+    import.model_description().model_variable_by_name(name).expect(name).value_reference
+}
+
+/// The worked example: tapered, a 30 kg tail rotor and gearbox at the tip,
+/// a 10 kg intermediate gearbox at 2.6 m, a flexible root.
+const REAL: [(&str, f64); 7] = [
+    ("mass[1].m", 30.0),
+    ("mass[1].J", 3.0),
+    ("mass[2].m", 10.0),
+    ("mass[2].x", 2.6),
+    ("mass[2].J", 0.2),
+    ("root.compliance", 1e-7),
+    ("zeta", 0.02),
+];
+
+fn config() -> BoomConfig {
+    let mut c = BoomConfig { zeta: 0.02, ..BoomConfig::default() };
+    c.structure.taper = true;
+    c.structure.masses[0] = PointMass { mass: 30.0, station: 4.0, rotary: 3.0 };
+    c.structure.masses[1] = PointMass { mass: 10.0, station: 2.6, rotary: 0.2 };
+    c.structure.root_compliance = 1e-7;
+    c
+}
+
+fn started(imp: &Fmi2Import, name: &str) -> InstanceCS {
+    let mut inst = imp.instantiate_cs(name, false, true).expect("instantiate");
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    for (n, x) in REAL {
+        inst.set_real(&[vr(imp, n)], &[x]).unwrap();
+    }
+    inst.set_boolean(&[vr(imp, "taper")], &[1]).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst
+}
+
+fn reals(inst: &mut InstanceCS, vrs: &[u32]) -> Vec<f64> {
+    let mut out = vec![0.0; vrs.len()];
+    inst.get_real(vrs, &mut out).unwrap();
+    out
+}
+
+#[test]
+fn the_fmu_runs_the_physics_core_of_the_real_boom() {
+    let imp = import();
+    let mut inst = started(&imp, "real");
+    let names = ["tip.w", "root.M", "root.Q", "gauge[2].M", "gauge[3].strain", "tip.w_ddot", "f[1]", "m_total"];
+    let outs: Vec<u32> = names.iter().map(|n| vr(&imp, n)).collect();
+    let (f_z, a_z) = (vr(&imp, "F_z"), vr(&imp, "root.a_z"));
+    let mut core = Simulation::new(config()).unwrap();
+    let h = 1e-3;
+    for k in 0..2000 {
+        let (force, accel) = (800.0 * (0.013 * k as f64).sin(), 2.0 * (0.029 * k as f64).cos());
+        inst.set_real(&[f_z, a_z], &[force, accel]).unwrap();
+        core.set_loads(&Loads { total: force, root_motion: [accel, 0.0], ..Loads::default() });
+        inst.do_step(k as f64 * h, h, true).unwrap();
+        core.step(h);
+        let got = reals(&mut inst, &outs);
+        let want = [
+            core.tip_deflection(),
+            core.root_loads().moment,
+            core.root_loads().shear,
+            core.gauge_moment(1),
+            core.gauge_strain(2),
+            core.tip_acceleration(),
+            core.boom().frequencies()[0],
+            core.boom().rigid[0],
+        ];
+        for ((n, g), w) in names.iter().zip(&got).zip(want) {
+            assert_eq!(*g, w, "{n} at step {k}");
+        }
+    }
+}
+
+#[test]
+fn root_motion_and_gauges_feed_through_exactly() {
+    let imp = import();
+    let mut inst = started(&imp, "jacobian");
+    for k in 0..50 {
+        inst.do_step(k as f64 * 1e-3, 1e-3, true).unwrap();
+    }
+    let inputs = ["root.a_z", "root.alpha", "F_tip_z", "q_z[7]"].map(|n| vr(&imp, n));
+    let outputs = ["root.M", "root.Q", "tip.w_ddot", "gauge[1].M", "gauge[4].strain", "tip.w"].map(|n| vr(&imp, n));
+    for input in inputs {
+        for output in outputs {
+            let mut d = [0.0];
+            inst.get_directional_derivative(&[output], &[input], &[1.0], &mut d).unwrap();
+            let base = reals(&mut inst, &[output])[0];
+            inst.set_real(&[input], &[100.0]).unwrap();
+            let loaded = reals(&mut inst, &[output])[0];
+            inst.set_real(&[input], &[0.0]).unwrap();
+            let diff = (loaded - base) / 100.0;
+            assert!((d[0] - diff).abs() <= 1e-9 * diff.abs().max(1e-12), "d{output}/d{input}: {} vs {diff}", d[0]);
+        }
+    }
+}
+
+#[test]
+fn a_restored_state_repeats_the_real_boom_bit_for_bit() {
+    let imp = import();
+    let mut inst = started(&imp, "state");
+    let (a_z, alpha, m) = (vr(&imp, "root.a_z"), vr(&imp, "root.alpha"), vr(&imp, "gauge[1].M"));
+    inst.set_real(&[a_z, alpha], &[3.0, -0.5]).unwrap();
+    inst.do_step(0.0, 0.01, true).unwrap();
+    let state = inst.get_fmu_state().unwrap();
+    let bytes = inst.serialize_fmu_state(&state).unwrap();
+    let run = |inst: &mut InstanceCS| {
+        (1..40)
+            .map(|k| {
+                inst.do_step(0.01 * k as f64, 0.01, true).unwrap();
+                reals(inst, &[m])[0]
+            })
+            .collect::<Vec<_>>()
+    };
+    let first = run(&mut inst);
+    let mut other = started(&imp, "restored");
+    let restored = other.deserialize_fmu_state(&bytes).unwrap();
+    use fmi::traits::FmiStatus;
+    other.set_fmu_state(&restored).ok().unwrap();
+    assert_eq!(run(&mut other), first);
+}
