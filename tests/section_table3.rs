@@ -1,4 +1,4 @@
-//! The equivalent uniform boom against the paper's Table 3 (DESIGN §1).
+//! The equivalent uniform boom against the paper's Table 3 (its slips: docs/model.md).
 
 use tailboom::{Boom, BoomConfig, BoomGeometry, Roots};
 

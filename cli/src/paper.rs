@@ -5,7 +5,7 @@ use anyhow::{bail, Result};
 
 /// γ of the seven variants as we simulate them. Variant 4 is the resonant
 /// row: its printed γ = −0.03812 does not reproduce its own D and m_L, which
-/// belong to γ ≈ −0.0374 (DESIGN §1).
+/// belong to γ ≈ −0.0374 (docs/model.md, "Table 3").
 pub const VARIANT_GAMMA: [f64; 7] = [0.224, 0.0, -0.02914, -0.0374, -0.04484, -0.06502, -0.225];
 
 /// γ of a variant numbered 1…7.

@@ -105,7 +105,7 @@ pub fn run(args: &Table3Args) -> Result<()> {
     Ok(())
 }
 
-/// The three rows that do not reproduce, and why (DESIGN §1), with the
+/// The three rows that do not reproduce, and why (docs/model.md, "Table 3"), with the
 /// numbers that show it computed here.
 fn explain() -> Result<()> {
     let v1 = compute(0.224)?;

@@ -101,7 +101,7 @@ pub struct RotorLoad {
 }
 
 impl Default for RotorLoad {
-    /// Eq. (2) and §5 of the paper, with DESIGN §5's q∞ and S_F; disabled.
+    /// Eq. (2) and §5 of the paper, with q∞ and S_F chosen to reproduce its tip amplitudes (docs/model.md); disabled.
     fn default() -> Self {
         RotorLoad {
             enabled: false,
