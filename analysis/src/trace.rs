@@ -1,7 +1,23 @@
 //! Reading a sampled trace the way the paper reads its figures: amplitude,
 //! peak to peak, and the long (beat) period of the amplitude modulation.
 
-use rustfft::{num_complex::Complex64, FftPlanner};
+use rustfft::{num_complex::Complex64, Fft, FftPlanner};
+use std::cell::RefCell;
+use std::sync::Arc;
+
+thread_local! {
+    /// One planner per thread: it keeps its plans, and planning an FFT of a
+    /// prime length costs more than running it (a sweep runs thousands).
+    static PLANNER: RefCell<FftPlanner<f64>> = RefCell::new(FftPlanner::new());
+}
+
+fn forward(n: usize) -> Arc<dyn Fft<f64>> {
+    PLANNER.with(|p| p.borrow_mut().plan_fft_forward(n))
+}
+
+fn inverse(n: usize) -> Arc<dyn Fft<f64>> {
+    PLANNER.with(|p| p.borrow_mut().plan_fft_inverse(n))
+}
 
 /// Half the peak-to-peak excursion of `trace`.
 pub fn amplitude(trace: &[f64]) -> f64 {
@@ -23,14 +39,13 @@ pub fn peak_to_peak(trace: &[f64]) -> f64 {
 pub fn band_envelope(trace: &[f64], dt: f64, lo: f64, hi: f64) -> Vec<f64> {
     let n = trace.len();
     let mut x: Vec<Complex64> = trace.iter().map(|&v| Complex64::new(v, 0.0)).collect();
-    let mut planner = FftPlanner::new();
-    planner.plan_fft_forward(n).process(&mut x);
+    forward(n).process(&mut x);
     for (k, c) in x.iter_mut().enumerate() {
         let f = k as f64 / (n as f64 * dt);
         // keep positive frequencies in band, doubled; drop the rest
         *c *= if k < n.div_ceil(2) && (lo..=hi).contains(&f) { 2.0 / n as f64 } else { 0.0 };
     }
-    planner.plan_fft_inverse(n).process(&mut x);
+    inverse(n).process(&mut x);
     x.iter().map(|c| c.norm()).collect()
 }
 
@@ -51,8 +66,11 @@ fn trimmed(env: &[f64]) -> &[f64] {
 /// (max − min)/(max + min) of the envelope of the oscillation near `carrier`
 /// Hz: 0 for a steady amplitude, 1 for beats that pass through zero.
 pub fn modulation_depth(trace: &[f64], dt: f64, carrier: f64) -> f64 {
-    let env = carrier_envelope(trace, dt, carrier);
-    let (lo, hi) = trimmed(&env).iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &e| (lo.min(e), hi.max(e)));
+    depth(&carrier_envelope(trace, dt, carrier))
+}
+
+fn depth(env: &[f64]) -> f64 {
+    let (lo, hi) = trimmed(env).iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &e| (lo.min(e), hi.max(e)));
     if hi > 0.0 {
         (hi - lo) / (hi + lo)
     } else {
@@ -67,10 +85,10 @@ pub fn modulation_depth(trace: &[f64], dt: f64, carrier: f64) -> f64 {
 /// None when the envelope is steady (modulation depth below 5 %) or does not
 /// repeat within the trace.
 pub fn beat_period(trace: &[f64], dt: f64, carrier: f64) -> Option<f64> {
-    if !(modulation_depth(trace, dt, carrier) > MIN_MODULATION) {
+    let env = carrier_envelope(trace, dt, carrier);
+    if !(depth(&env) > MIN_MODULATION) {
         return None; // a steady amplitude: no beat
     }
-    let env = carrier_envelope(trace, dt, carrier);
     let env = trimmed(&env);
     let mean = env.iter().sum::<f64>() / env.len().max(1) as f64;
     let centred: Vec<f64> = env.iter().map(|e| e - mean).collect();
@@ -91,10 +109,9 @@ fn autocorrelation(x: &[f64]) -> Vec<f64> {
     let size = (2 * n).next_power_of_two();
     let mut buf: Vec<Complex64> = x.iter().map(|&v| Complex64::new(v, 0.0)).collect();
     buf.resize(size, Complex64::new(0.0, 0.0));
-    let mut planner = FftPlanner::new();
-    planner.plan_fft_forward(size).process(&mut buf);
+    forward(size).process(&mut buf);
     buf.iter_mut().for_each(|c| *c = Complex64::new(c.norm_sqr(), 0.0));
-    planner.plan_fft_inverse(size).process(&mut buf);
+    inverse(size).process(&mut buf);
     (0..n / 2).map(|k| buf[k].re / (size * (n - k)) as f64).collect()
 }
 
@@ -109,7 +126,7 @@ pub fn dominant_frequencies(trace: &[f64], dt: f64, count: usize) -> Vec<f64> {
     let hann = |i: usize| 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / (n - 1) as f64).cos();
     let mut x: Vec<Complex64> =
         trace.iter().enumerate().map(|(i, v)| Complex64::new((v - mean) * hann(i), 0.0)).collect();
-    FftPlanner::new().plan_fft_forward(n).process(&mut x);
+    forward(n).process(&mut x);
     let power: Vec<f64> = x[..n / 2].iter().map(|c| c.norm_sqr().max(f64::MIN_POSITIVE)).collect();
     let mut peaks: Vec<(f64, f64)> = (1..power.len().saturating_sub(1))
         .filter(|&k| power[k] > power[k - 1] && power[k] >= power[k + 1])

@@ -53,13 +53,19 @@ pub struct Trace {
     pub blades: i32,
     /// The outputs of `Setup::record`, in its order.
     pub extra: Vec<(String, Vec<f64>)>,
-    /// Wall time of the stepping loop alone (the cost of the simulation).
+    /// Wall time of instantiation and initialization (the FMU's set-up).
+    pub initialization: Duration,
+    /// Wall time of the stepping loop alone.
     pub stepping: Duration,
 }
 
 const OUTPUTS: [&str; 5] = ["tip.w", "tip.w_ddot", "root.M", "root.strain", "tip.relDeflection"];
 
 pub struct Fmu {
+    /// The model library, held open for the life of the Fmu: each instance
+    /// opens it too, and were it unloaded between runs, the next one would
+    /// pay for loading it and for the model's first-use set-up again.
+    _library: libloading::Library,
     import: Fmi2Import,
 }
 
@@ -73,7 +79,13 @@ impl Fmu {
         let _ = log::set_logger(&FMU_LOGGER).map(|()| log::set_max_level(log::LevelFilter::Warn));
         let import =
             fmi::import::from_path::<Fmi2Import>(&path).with_context(|| format!("loading {}", path.display()))?;
-        Ok(Fmu { import })
+        let cs = import.model_description().co_simulation.as_ref().context("not a co-simulation FMU")?;
+        let library = import.archive_path().join(import.shared_lib_path(&cs.model_identifier)?);
+        // SAFETY: the same library the fmi crate loads for every instance; its
+        // initializers are the FMU's own.
+        let _library =
+            unsafe { libloading::Library::new(&library) }.with_context(|| format!("loading {}", library.display()))?;
+        Ok(Fmu { _library, import })
     }
 
     fn vr(&self, name: &str) -> Result<u32> {
@@ -107,6 +119,7 @@ impl Fmu {
         if !(setup.step > 0.0 && setup.duration > 0.0) {
             bail!("step ({} s) and duration ({} s) must be > 0", setup.step, setup.duration);
         }
+        let instantiated = Instant::now();
         let mut inst = self.import.instantiate_cs(name, false, false).context("instantiating")?;
         inst.setup_experiment(None, 0.0, None).context("fmi2SetupExperiment")?;
         self.set_parameters(&mut inst, setup)?;
@@ -130,6 +143,7 @@ impl Fmu {
         let steps = (setup.duration / setup.step).round().max(1.0) as usize;
         let mut trace = Trace::with_capacity(setup, steps + 1, derived[0], derived[1..].to_vec());
         (trace.rotor_f, trace.blades) = (rotor_f, blades);
+        trace.initialization = instantiated.elapsed();
         let mut values = vec![0.0; inputs.len()];
         let mut out = vec![0.0; outputs.len()];
         let mut feed = |inst: &mut InstanceCS, t: f64| -> Result<()> {
@@ -274,6 +288,7 @@ impl Trace {
             rotor_f: 0.0,
             blades: 0,
             extra: setup.record.iter().map(|name| (name.clone(), v())).collect(),
+            initialization: Duration::ZERO,
             stepping: Duration::ZERO,
         }
     }

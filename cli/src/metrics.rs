@@ -48,6 +48,8 @@ impl MetricArgs {
 /// One run's metrics as CSV fields (empty where a value does not exist).
 pub struct Metrics {
     pub fields: Vec<String>,
+    /// Wall time of the analysis (FFTs, rainflow) that made them.
+    pub elapsed: std::time::Duration,
 }
 
 fn max_abs(x: &[f64]) -> f64 {
@@ -89,6 +91,7 @@ pub fn rotor_margin(frequencies: &[f64], rotor_f: f64, blades: i32) -> Option<(f
 }
 
 pub fn evaluate(trace: &Trace, args: &MetricArgs, curve: &SnCurve) -> Result<Metrics> {
+    let started = std::time::Instant::now();
     let series = |name: &str| trace.series(name).ok_or_else(|| anyhow!("the run did not record {name}"));
     let mut fields = vec![field(max_abs(&trace.tip_w)), field(max_abs(&trace.root_strain))];
     for p in &args.peaks {
@@ -108,7 +111,7 @@ pub fn evaluate(trace: &Trace, args: &MetricArgs, curve: &SnCurve) -> Result<Met
         field(life.damage_per_hour),
         field(life.hours),
     ]);
-    Ok(Metrics { fields })
+    Ok(Metrics { fields, elapsed: started.elapsed() })
 }
 
 /// Runs `setup` and reduces it: the one path of `simulate` and `sweep`.

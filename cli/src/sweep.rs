@@ -55,7 +55,8 @@ struct Job<'a> {
     args: &'a MetricArgs,
     curve: SnCurve,
     writer: Mutex<csv::Writer<std::fs::File>>,
-    stepping: Mutex<Duration>,
+    /// Summed over the cases that ran: set-up and stepping of the FMU, analysis.
+    spent: Mutex<[Duration; 3]>,
 }
 
 pub fn run(args: &SweepArgs) -> Result<()> {
@@ -90,7 +91,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
         args: &args.metrics,
         curve: args.metrics.sn.curve()?,
         writer: Mutex::new(appender(&path, &header, done.is_empty())?),
-        stepping: Mutex::new(Duration::ZERO),
+        spent: Mutex::new([Duration::ZERO; 3]),
     };
     let threads = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads.max(1)).build()?;
@@ -107,7 +108,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     bar.finish_and_clear();
     drop(job.writer);
     sort_rows(&path, &cases)?;
-    timing(pending.len(), failed, threads, wall, *job.stepping.lock().expect("timing lock"));
+    timing(pending.len(), failed, threads, wall, *job.spent.lock().expect("timing lock"));
     let png = args.out.out.join("sweep_map.png");
     if sweep_map::draw(&path, &cases, args.map.as_deref(), &args.map_metric, &png)? {
         println!("wrote {}", png.display());
@@ -125,7 +126,11 @@ impl Job<'_> {
         let mut row = self.cases.rows[k].clone();
         let failed = match result {
             Ok((trace, m)) => {
-                *self.stepping.lock().expect("timing lock") += trace.stepping;
+                let mut spent = self.spent.lock().expect("timing lock");
+                for (total, t) in spent.iter_mut().zip([trace.initialization, trace.stepping, m.elapsed]) {
+                    *total += t;
+                }
+                drop(spent);
                 row.extend(m.fields);
                 row.push(String::new());
                 false
@@ -201,23 +206,23 @@ fn sort_rows(path: &Path, cases: &Cases) -> Result<()> {
     std::fs::rename(&tmp, path).with_context(|| format!("replacing {}", path.display()))
 }
 
-fn timing(cases: usize, failed: usize, threads: usize, wall: Duration, stepping: Duration) {
+fn timing(cases: usize, failed: usize, threads: usize, wall: Duration, spent: [Duration; 3]) {
     if cases == 0 {
         println!("nothing to run");
         return;
     }
     let per_case = wall.as_secs_f64() * threads as f64 / cases as f64;
     let ran = (cases - failed).max(1) as f64;
-    let sim = stepping.as_secs_f64() / ran;
+    let [setup, stepping, analysis] = spent.map(|d| 1e3 * d.as_secs_f64() / ran);
     println!(
         "{cases} cases ({failed} failed) in {:.2} s on {threads} threads: {:.1} cases/s",
         wall.as_secs_f64(),
         cases as f64 / wall.as_secs_f64()
     );
     println!(
-        "  per case and thread: {:.2} ms, of which stepping the FMU {:.2} ms and the rest (instantiation, analysis, CSV) {:.2} ms",
+        "  per case and thread: {:.3} ms = FMU instantiation and initialization {setup:.3} ms + stepping {stepping:.3} ms \
+         + analysis {analysis:.3} ms + the rest (CSV, scheduling) {:.3} ms",
         1e3 * per_case,
-        1e3 * sim,
-        1e3 * (per_case - sim)
+        1e3 * per_case - setup - stepping - analysis
     );
 }

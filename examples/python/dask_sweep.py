@@ -133,12 +133,13 @@ def damage(series):
 
 # ---- one case through the FMU, as tailboom's master runs it ----
 
-_FMU = {}  # per worker process: sha256 -> (unzipped dir, model description)
+_FMU = {}  # per worker process: sha256 or path -> (unzipped dir, model description, library)
 
 
 def open_fmu(fmu):
     """`fmu` is a path on a shared file system, or the FMU's bytes."""
-    from fmpy import extract, read_model_description
+    import ctypes
+    from fmpy import extract, platform, read_model_description, sharedLibraryExtension
     key = fmu if isinstance(fmu, str) else hashlib.sha256(fmu).hexdigest()
     if key not in _FMU:
         path = fmu
@@ -146,8 +147,13 @@ def open_fmu(fmu):
             path = os.path.join(tempfile.mkdtemp(prefix="tailboom-dask-"), "TailBoom.fmu")
             with open(path, "wb") as f:
                 f.write(fmu)
-        _FMU[key] = (extract(path), read_model_description(path))
-    return _FMU[key]
+        unzipped, md = extract(path), read_model_description(path)
+        # Held open: fmpy unloads the library with each instance, and loading
+        # it again costs more than a 2 s case.
+        library = ctypes.CDLL(os.path.join(unzipped, "binaries", platform,
+                                           md.coSimulation.modelIdentifier + sharedLibraryExtension))
+        _FMU[key] = (unzipped, md, library)
+    return _FMU[key][:2]
 
 
 def typed(var, text):
