@@ -1,9 +1,11 @@
 //! The beam data behind `table3`, `modes` and `campbell`, straight from the
 //! physics library (no time simulation involved).
 
+use crate::params::Params;
 use crate::{paper, BeamArgs};
-use anyhow::{anyhow, Result};
+use anyhow::{anyhow, bail, Context, Result};
 use std::f64::consts::TAU;
+use tailboom::fmi::variables::{by_name, Kind, Role, Value};
 use tailboom::modes::root;
 use tailboom::{Boom, BoomConfig, BoomGeometry, Roots, Section};
 
@@ -88,4 +90,32 @@ pub fn crossings(lo: f64, hi: f64, g: impl Fn(f64) -> f64) -> Vec<f64> {
         found.push(0.5 * (a + b));
     }
     found
+}
+
+/// The boom of `--variant`/`--gamma` and the roots flag, then any FMU
+/// parameters by name (`--set`, `--params`), through the FMU's own table.
+pub fn configured(beam: &BeamArgs, params: &Params) -> Result<BoomConfig> {
+    let mut config = BoomConfig { roots: beam.roots(), ..BoomConfig::default() };
+    config.geometry.gamma = beam.gamma()?;
+    for (name, text) in params {
+        let var = by_name(name).ok_or_else(|| anyhow!("{name}: no such TailBoom parameter"))?;
+        let Role::Parameter { apply, .. } = var.role else { bail!("{name} is not a parameter ({})", var.causality()) };
+        let value = match var.kind {
+            Kind::Real => Value::Real(text.parse().with_context(|| format!("{name} = {text:?}: not a number"))?),
+            Kind::Integer => {
+                Value::Integer(text.parse().with_context(|| format!("{name} = {text:?}: not an integer"))?)
+            }
+            Kind::Boolean => Value::Boolean(match text.as_str() {
+                "true" | "1" => true,
+                "false" | "0" => false,
+                _ => bail!("{name} = {text:?}: not a boolean"),
+            }),
+        };
+        apply(&mut config, value).map_err(|e| anyhow!("{e}"))?;
+    }
+    if !config.structure.is_uniform_clamped() && config.roots == Roots::Paper {
+        // The rounded roots belong to the bare uniform boom; the real one has numerical modes.
+        config.roots = Roots::Exact;
+    }
+    Ok(config)
 }

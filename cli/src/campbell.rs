@@ -1,14 +1,18 @@
 //! `tailboom campbell`: where the rotor's excitation orders (1/rev, N/rev,
 //! 2N/rev) meet the boom's natural frequencies, against rotor frequency or γ.
 
-use crate::beam::{crossings, natural_frequency, roots_name, section};
+use crate::beam::{configured, crossings, roots_name, section};
 use crate::paper::VARIANT_GAMMA;
-use crate::plot::{self, Line, Panel, SeriesLabelPosition, PALETTE};
+use crate::params::ParamArgs;
+use crate::plot::{self, Band, Line, Panel, SeriesLabelPosition, PALETTE};
 use crate::{BeamArgs, OutArgs};
-use anyhow::{bail, Result};
+use anyhow::{anyhow, bail, Result};
 use clap::{Args, ValueEnum};
 use plotters::style::RGBColor;
-use tailboom::{RotorLoad, MAX_MODES};
+use std::cell::RefCell;
+use std::collections::HashMap;
+use tailboom::physics::boom::PLACEMENT_MARGIN;
+use tailboom::{Boom, BoomConfig, RotorLoad, MAX_MODES};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 enum Versus {
@@ -44,8 +48,31 @@ pub struct CampbellArgs {
     gamma_min: f64,
     #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
     gamma_max: f64,
+    /// The real boom's parameters, e.g. --set taper=true --set mass[1].m=30
+    #[command(flatten)]
+    params: ParamArgs,
     #[command(flatten)]
     out: OutArgs,
+}
+
+/// Natural frequencies of the boom at each γ, computed once per γ (the
+/// numerical modes take milliseconds, and bisection asks many times).
+struct Spectra {
+    base: BoomConfig,
+    memo: RefCell<HashMap<u64, Vec<f64>>>,
+}
+
+impl Spectra {
+    fn at(&self, gamma: f64) -> Vec<f64> {
+        let mut memo = self.memo.borrow_mut();
+        memo.entry(gamma.to_bits())
+            .or_insert_with(|| {
+                let mut config = BoomConfig { modes: MAX_MODES, ..self.base.clone() };
+                config.geometry.gamma = gamma;
+                Boom::new(config).map_or_else(|_| vec![f64::NAN; MAX_MODES], |b| b.spectrum)
+            })
+            .clone()
+    }
 }
 
 /// An excitation order: `multiple` × the rotor frequency, drawn dashed.
@@ -65,7 +92,10 @@ pub fn run(args: &CampbellArgs) -> Result<()> {
         Order { multiple: f64::from(n), name: format!("N/rev ({n}/rev)"), color: PALETTE[4] },
         Order { multiple: f64::from(2 * n), name: format!("2N/rev ({}/rev)", 2 * n), color: PALETTE[5] },
     ];
-    let roots = args.beam.roots();
+    let base = configured(&args.beam, &args.params.resolve()?)?;
+    Boom::new(base.clone()).map_err(|e| anyhow!("{e}"))?;
+    let roots = base.roots;
+    let spectra = Spectra { base, memo: RefCell::new(HashMap::new()) };
     let (x_range, x_label) = match args.versus {
         Versus::Rotor => ((args.f_min, args.f_max), "rotor frequency [Hz]"),
         Versus::Gamma => ((args.gamma_min, args.gamma_max), "γ (equivalent-diameter parameter) [–]"),
@@ -79,13 +109,14 @@ pub fn run(args: &CampbellArgs) -> Result<()> {
     // f_n and the excitation k·f_rotor as functions of the x axis.
     let f_mode = |mode: usize, x: f64| -> f64 {
         let g = if args.versus == Versus::Gamma { x } else { gamma };
-        section(g).map_or(f64::NAN, |s| natural_frequency(&s, mode, roots))
+        spectra.at(g)[mode - 1]
     };
     let f_order = |o: &Order, x: f64| o.multiple * if args.versus == Versus::Rotor { x } else { args.rotor_f };
 
+    let boom = if spectra.base.structure.is_uniform_clamped() { "" } else { "real boom, " };
     let setting = match args.versus {
-        Versus::Rotor => format!("{}, {}", args.beam.label()?, roots_name(roots)),
-        Versus::Gamma => format!("rotor {} Hz, {}", args.rotor_f, roots_name(roots)),
+        Versus::Rotor => format!("{boom}{}, {}", args.beam.label()?, roots_name(roots)),
+        Versus::Gamma => format!("{boom}rotor {} Hz, {}", args.rotor_f, roots_name(roots)),
     };
     println!("Campbell diagram, {setting}: crossings k·f_rotor = f_n (bisection)");
     let mut markers = Vec::new();
@@ -155,7 +186,15 @@ pub fn run(args: &CampbellArgs) -> Result<()> {
         legend: Some(SeriesLabelPosition::UpperLeft),
         log_y: true,
     };
-    plot::draw(&area, &panel, 20)?;
+    // ±10 % of each order: where a natural frequency should not sit.
+    let bands: Vec<Band> = orders
+        .iter()
+        .map(|o| {
+            let edge = |k: f64| xs.iter().map(|&x| (x, k * f_order(o, x))).collect();
+            Band { lower: edge(1.0 - PLACEMENT_MARGIN), upper: edge(1.0 + PLACEMENT_MARGIN), color: o.color }
+        })
+        .collect();
+    plot::draw_banded(&area, &panel, 20, &bands)?;
     plot::save(&area, &path)?;
     println!("wrote {}", path.display());
     Ok(())

@@ -1,13 +1,16 @@
-//! `tailboom modes`: natural frequencies with exact and paper roots, and
-//! the cantilever mode shapes X_1…X_4 (the paper's Fig. 12).
+//! `tailboom modes`: natural frequencies with exact and paper roots and the
+//! cantilever mode shapes X_1…X_4 (the paper's Fig. 12); or, for a real
+//! boom (taper, masses, a flexible root: `--set`, `--params`), its
+//! numerical frequencies beside the bare boom's, and its mode shapes.
 
-use crate::beam::{natural_frequency, roots_name, section};
+use crate::beam::{configured, natural_frequency, roots_name, section};
+use crate::params::ParamArgs;
 use crate::plot::{self, Line, Panel, SeriesLabelPosition, PALETTE};
 use crate::{BeamArgs, OutArgs};
-use anyhow::{bail, Result};
+use anyhow::{anyhow, bail, Result};
 use clap::Args;
 use tailboom::modes::root;
-use tailboom::{ModeShape, Roots, MAX_MODES};
+use tailboom::{Boom, BoomConfig, Roots, MAX_MODES};
 
 #[derive(Args, Debug)]
 pub struct ModesArgs {
@@ -16,6 +19,9 @@ pub struct ModesArgs {
     /// Modes to list, 1…10
     #[arg(long, default_value_t = 4)]
     modes: usize,
+    /// The real boom's parameters, e.g. --set taper=true --set mass[1].m=30
+    #[command(flatten)]
+    params: ParamArgs,
     #[command(flatten)]
     out: OutArgs,
 }
@@ -24,8 +30,59 @@ pub fn run(args: &ModesArgs) -> Result<()> {
     if !(1..=MAX_MODES).contains(&args.modes) {
         bail!("--modes {}: the FMU keeps 1…{MAX_MODES} modes", args.modes);
     }
-    let gamma = args.beam.gamma()?;
-    let s = section(gamma)?;
+    let config = configured(&args.beam, &args.params.resolve()?)?;
+    let boom = Boom::new(BoomConfig { modes: MAX_MODES, ..config.clone() }).map_err(|e| anyhow!("{e}"))?;
+    if config.structure.is_uniform_clamped() {
+        bare_table(args)?;
+    } else {
+        real_table(args, &boom)?;
+    }
+    for near in boom.near_rotor_orders().iter().filter(|n| n.mode <= args.modes) {
+        println!(
+            "  warning: mode {} at {:.3} Hz is within 10 % of {}/rev ({:.3} Hz): margin {:+.1} %",
+            near.mode,
+            near.frequency,
+            near.order,
+            near.order_frequency,
+            100.0 * near.margin
+        );
+    }
+    let roots = config.roots;
+    std::fs::create_dir_all(&args.out.out)?;
+    let path = args.out.out.join("modes.png");
+    let area = plot::canvas(&path, (1200, 800))?;
+    let lines: Vec<Line> = (1..=4)
+        .map(|n| {
+            let mode = &boom.modes[n - 1];
+            let points = (0..=200).map(|i| i as f64 / 200.0).map(|x| (x, mode.shape.value(x))).collect();
+            let f = mode.oscillator.omega / std::f64::consts::TAU;
+            Line { label: format!("X{n}  ({f:.3} Hz)"), points, color: PALETTE[n - 1], dashed: false }
+        })
+        .collect();
+    let panel = Panel {
+        title: if config.structure.is_uniform_clamped() {
+            format!("Cantilever mode shapes X1…X4 ({}; paper Fig. 12)", roots_name(roots))
+        } else {
+            "Mode shapes of the real boom (numerical, normalised like X_n)".into()
+        },
+        x_label: "x/L [–]".into(),
+        y_label: "X_n(x/L) [–]".into(),
+        x: 0.0..1.0,
+        y: plot::padded(lines.iter().flat_map(|l| l.points.iter().map(|p| p.1))),
+        lines,
+        markers: Vec::new(),
+        legend: Some(SeriesLabelPosition::UpperLeft),
+        log_y: false,
+    };
+    plot::draw(&area, &panel, 20)?;
+    plot::save(&area, &path)?;
+    println!("\nwrote {}", path.display());
+    Ok(())
+}
+
+/// The bare uniform boom: exact against the paper's rounded roots.
+fn bare_table(args: &ModesArgs) -> Result<()> {
+    let s = section(args.beam.gamma()?)?;
     println!(
         "Natural frequencies, {}: D = {:.5} m, m_L = {:.3} kg/m, EI = {:.4e} N·m², t0 = {:.6} s",
         args.beam.label()?,
@@ -45,31 +102,27 @@ pub fn run(args: &ModesArgs) -> Result<()> {
             100.0 * (fp - fe) / fe
         );
     }
+    Ok(())
+}
 
-    let roots = args.beam.roots();
-    std::fs::create_dir_all(&args.out.out)?;
-    let path = args.out.out.join("modes.png");
-    let area = plot::canvas(&path, (1200, 800))?;
-    let lines: Vec<Line> = (1..=4)
-        .map(|n| {
-            let shape = ModeShape::nth(n, roots);
-            let points = (0..=200).map(|i| i as f64 / 200.0).map(|x| (x, shape.value(x))).collect();
-            Line { label: format!("X{n}  (ā = {:.4})", shape.a), points, color: PALETTE[n - 1], dashed: false }
-        })
-        .collect();
-    let panel = Panel {
-        title: format!("Cantilever mode shapes X1…X4 ({}; paper Fig. 12)", roots_name(roots)),
-        x_label: "x/L [–]".into(),
-        y_label: "X_n(x/L) [–]".into(),
-        x: 0.0..1.0,
-        y: plot::padded(lines.iter().flat_map(|l| l.points.iter().map(|p| p.1))),
-        lines,
-        markers: Vec::new(),
-        legend: Some(SeriesLabelPosition::UpperLeft),
-        log_y: false,
-    };
-    plot::draw(&area, &panel, 20)?;
-    plot::save(&area, &path)?;
-    println!("\nwrote {}", path.display());
+/// The real boom's numerical frequencies beside the bare uniform boom's.
+fn real_table(args: &ModesArgs, boom: &Boom) -> Result<()> {
+    let s = section(args.beam.gamma()?)?;
+    let c = &boom.config.structure;
+    println!(
+        "Natural frequencies of the real boom ({}, {}taper, root compliance {} rad/(N·m)), m_total = {:.2} kg",
+        args.beam.label()?,
+        if c.taper { "" } else { "no " },
+        c.root_compliance,
+        boom.rigid[0]
+    );
+    for (k, m) in c.masses.iter().enumerate().filter(|(_, m)| m.is_present()) {
+        println!("  mass[{}]: {} kg at x = {} m, J = {} kg·m²", k + 1, m.mass, m.station, m.rotary);
+    }
+    println!("\n  n   f real boom [Hz]  f bare boom [Hz]  change");
+    for n in 1..=args.modes {
+        let (real, bare) = (boom.spectrum[n - 1], natural_frequency(&s, n, Roots::Exact));
+        println!("{n:>3}  {real:>16.4}  {bare:>16.4}  {:>+7.2} %", 100.0 * (real - bare) / bare);
+    }
     Ok(())
 }

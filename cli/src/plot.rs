@@ -39,6 +39,13 @@ pub struct Panel {
     pub log_y: bool,
 }
 
+/// A shaded band between two curves sampled at the same x (e.g. ±10 % of a rotor order).
+pub struct Band {
+    pub lower: Vec<(f64, f64)>,
+    pub upper: Vec<(f64, f64)>,
+    pub color: RGBColor,
+}
+
 /// Distinct colours for up to ten curves.
 pub const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
@@ -86,6 +93,11 @@ pub fn padded(values: impl IntoIterator<Item = f64>) -> Range<f64> {
 
 /// Draws `panel` into `area`; `text` is the tick-label size in pixels.
 pub fn draw(area: &Area, panel: &Panel, text: u32) -> Result<()> {
+    draw_banded(area, panel, text, &[])
+}
+
+/// Draws `panel` over shaded `bands`.
+pub fn draw_banded(area: &Area, panel: &Panel, text: u32, bands: &[Band]) -> Result<()> {
     let err = |e: DrawingAreaErrorKind<_>| anyhow!("drawing {}: {e}", panel.title);
     let mut builder = ChartBuilder::on(area);
     builder
@@ -96,10 +108,10 @@ pub fn draw(area: &Area, panel: &Panel, text: u32) -> Result<()> {
         .y_label_area_size(text * 4);
     if panel.log_y {
         let mut chart = builder.build_cartesian_2d(panel.x.clone(), panel.y.clone().log_scale()).map_err(err)?;
-        fill(&mut chart, panel, text)
+        fill(&mut chart, panel, text, bands)
     } else {
         let mut chart = builder.build_cartesian_2d(panel.x.clone(), panel.y.clone()).map_err(err)?;
-        fill(&mut chart, panel, text)
+        fill(&mut chart, panel, text, bands)
     }
 }
 
@@ -107,6 +119,7 @@ fn fill<'a, Y>(
     chart: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<RangedCoordf64, Y>>,
     panel: &Panel,
     text: u32,
+    bands: &[Band],
 ) -> Result<()>
 where
     Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
@@ -123,6 +136,10 @@ where
         .y_label_formatter(&|y| tick(*y, &panel.y, panel.log_y))
         .draw()
         .map_err(err)?;
+    for band in bands {
+        let outline: Vec<(f64, f64)> = band.lower.iter().chain(band.upper.iter().rev()).copied().collect();
+        chart.draw_series(std::iter::once(Polygon::new(outline, band.color.mix(0.18).filled()))).map_err(err)?;
+    }
     let columns = chart.plotting_area().dim_in_pixel().0 as usize;
     for line in &panel.lines {
         let dense = line.points.len() > 4 * columns;

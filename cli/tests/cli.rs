@@ -80,3 +80,20 @@ fn campbell_versus_gamma_finds_the_variant_4_resonance() {
     assert!(dir.join("campbell.png").exists());
     std::fs::remove_dir_all(dir).ok();
 }
+
+#[test]
+fn modes_of_a_real_boom_take_its_parameters() {
+    // The bare boom at γ = 0 has f1 = 8.05 Hz; a 30 kg tip mass takes it to 6.03 Hz.
+    let out = out_dir("real-modes");
+    let text = tailboom(&["modes", "--variant", "2", "--set", "mass[1].m=30", "--out", out.to_str().unwrap()]);
+    let first = numbers(row(&text, "1 "));
+    assert!((first[1] - 6.03).abs() < 0.01 && (first[2] - 8.05).abs() < 0.01, "{first:?}");
+    assert!(text.contains("warning: mode 1 at"), "f1 = 6.03 Hz sits 0.1 % above 1/rev:\n{text}");
+    assert!(out.join("modes.png").exists());
+    let bad = Command::new(env!("CARGO_BIN_EXE_tailboom"))
+        .args(["modes", "--set", "mass[1].x=9", "--set", "mass[1].m=3"])
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("mass[1].x = 9"), "{}", String::from_utf8_lossy(&bad.stderr));
+}
