@@ -54,8 +54,9 @@ pub struct Simulation {
     cache: Option<StepCache>,
     /// Resultant force and root moment of the strip loads alone.
     strip_resultant: (f64, f64),
-    /// Moment of the strip loads about each gauge station.
-    strip_gauge_moments: [f64; GAUGES],
+    /// Moment of the strip loads about each gauge station, computed on the
+    /// first gauge read after the strips change (None until then).
+    strip_gauge_moments: Cell<Option<[f64; GAUGES]>>,
     /// What the outputs need now, recomputed on first use after a change of
     /// state, time or load (so a step followed by a new load costs one).
     now: RefCell<Now>,
@@ -99,7 +100,7 @@ impl Simulation {
             ramping: false,
             cache: None,
             strip_resultant: (0.0, 0.0),
-            strip_gauge_moments: [0.0; GAUGES],
+            strip_gauge_moments: Cell::new(None),
             now: RefCell::new(Now { accel: vec![0.0; n], ..Now::default() }),
             stale: Cell::new(true),
         };
@@ -214,10 +215,17 @@ impl Simulation {
     fn update_strip_resultant(&mut self) {
         let strips = Loads { strips: self.state.loads.strips, ..Loads::default() };
         self.strip_resultant = strips.resultant(self.boom.section.length);
-        let q = &self.state.loads.strips;
-        for (m, g) in self.strip_gauge_moments.iter_mut().zip(&self.boom.gauges) {
-            *m = g.per_strip.iter().zip(q).map(|(c, q)| c * q).sum();
-        }
+        self.strip_gauge_moments.set(None);
+    }
+
+    fn strip_gauge_moment(&self, k: usize) -> f64 {
+        let moments = self.strip_gauge_moments.get().unwrap_or_else(|| {
+            let q = &self.state.loads.strips;
+            let moments = std::array::from_fn(|g| self.boom.gauges[g].per_strip.iter().zip(q).map(|(c, q)| c * q).sum());
+            self.strip_gauge_moments.set(Some(moments));
+            moments
+        });
+        moments[k]
     }
 
     /// The modal accelerations and applied resultant, recomputed if stale.
@@ -405,7 +413,7 @@ impl Simulation {
         let g = &self.boom.gauges[k];
         let loads = &self.state.loads;
         let applied = g.per_total * loads.total + g.per_tip * loads.tip + g.per_rotor * now.rotor;
-        self.gauge_balance(k, applied + self.strip_gauge_moments[k], loads, &now.accel)
+        self.gauge_balance(k, applied + self.strip_gauge_moment(k), loads, &now.accel)
     }
 
     /// Bottom-fibre strain at gauge `k`, (D/2) M/EI there [1].
