@@ -72,7 +72,7 @@ fn tick(v: f64, span: f64) -> String {
 
 pub fn draw(map: &Heatmap, path: &Path) -> Result<()> {
     let root = plot::canvas(path, (1300, 900))?;
-    let (main, bar) = root.split_horizontally(1130);
+    let (main, bar) = root.split_horizontally(1110);
     let err = |e: DrawingAreaErrorKind<_>| anyhow!("drawing {}: {e}", map.title);
     let (x0, x1) = (map.x_edges[0], *map.x_edges.last().expect("edges"));
     let (y0, y1) = (map.y_edges[0], *map.y_edges.last().expect("edges"));
@@ -113,7 +113,7 @@ fn draw_bar(area: &plot::Area, map: &Heatmap, lo: f64, hi: f64) -> Result<()> {
         .margin_top(50)
         .margin_bottom(62)
         .margin_right(10)
-        .y_label_area_size(70)
+        .y_label_area_size(100)
         .build_cartesian_2d(0.0..1.0, lo..hi)
         .map_err(err)?;
     let label = |v: &f64| format!("{:.2e}", if map.log { 10f64.powf(*v) } else { *v });
