@@ -6,7 +6,7 @@
 # stepping the FMU beside the rest per case. Run it on an idle machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo run --release -p fmu-build >/dev/null
+[ -f target/fmu/TailBoom.fmu ] || cargo run --release -p fmu-build  # repack to measure the current tree
 cargo build --release -p tailboom-cli
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -46,14 +46,20 @@ enum Command {
     Campbell(campbell::CampbellArgs),
     /// All seven variants through the FMU (Fig. 14): amplitudes and beat periods.
     Variants(variants::VariantsArgs),
-    /// Rainflow cycles of a CSV column, Miner damage per flight hour and life:
-    /// writes DIR/fatigue_cycles.csv (range, mean, count, start, end; count 0.5 for a half cycle),
-    /// fatigue_matrix.png and fatigue_histogram.png.
+    /// Rainflow cycles of a CSV column, Miner damage per flight hour and life.
+    ///
+    /// Writes DIR/fatigue_cycles.csv, one row per counted cycle with the columns range, mean, count
+    /// (0.5 for a half cycle), start and end (the rows of its reversals); and fatigue_matrix.png
+    /// (range–mean heat map) and fatigue_histogram.png. The default S–N curve, aluminium 7075-T6
+    /// from Dowling, Mechanical Behavior of Materials (4th ed.), is an illustration, not design
+    /// allowables.
     Fatigue(fatigue::FatigueArgs),
-    /// Many cases in parallel, one row each in DIR/sweep.csv: the case's columns, then peak_tip_w [m],
-    /// peak_root_strain, beat_period [s], dominant_frequency [Hz], rotor_margin, margin_mode, margin_order,
-    /// damage_per_hour, life_hours [h] and error (empty where the case ran); and DIR/sweep_map.png.
-    /// Cases already in DIR/sweep.csv are skipped.
+    /// Many cases of TailBoom.fmu in parallel, one row each in DIR/sweep.csv.
+    ///
+    /// A row holds the case's columns, then peak_tip_w [m], peak_root_strain, beat_period [s] (empty
+    /// where there is none), dominant_frequency [Hz], rotor_margin, margin_mode, margin_order,
+    /// damage_per_hour, life_hours [h] and error (empty where the case ran). Also draws
+    /// DIR/sweep_map.png. Cases already in DIR/sweep.csv are skipped.
     Sweep(sweep::SweepArgs),
 }
 
