@@ -135,8 +135,8 @@ fn matrix_and_histogram_keep_every_count() {
 #[test]
 fn an_equal_range_closes_the_cycle() {
     // §5.4.4: X ≥ Y counts Y. At 1, 2, 1 the ranges are equal: the cycle (1, 2)
-    // closes at once, before the 4 arrives.
+    // closes at once, before the 4 arrives; the 3 then pairs with the later 1.
     let got: Vec<_> =
         rainflow(&[0.0, 3.0, 1.0, 2.0, 1.0, 4.0]).iter().map(|c| (c.range, c.mean, c.count, c.start, c.end)).collect();
-    assert_eq!(got, [(1.0, 1.5, 1.0, 2, 3), (2.0, 2.0, 1.0, 1, 2), (4.0, 2.0, 0.5, 0, 5)]);
+    assert_eq!(got, [(1.0, 1.5, 1.0, 2, 3), (2.0, 2.0, 1.0, 1, 4), (4.0, 2.0, 0.5, 0, 5)]);
 }
