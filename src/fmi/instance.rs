@@ -508,7 +508,12 @@ impl Instance {
         }
         let sim = match &snap.boom {
             Some(state) => {
-                let mut sim = build(self.model, &snap.values, snap.start_time, &snap.loads)?;
+                // The same parameters make the same boom: reuse it rather than
+                // compute its modes again (a master iterating a step restores often).
+                let mut sim = match &self.sim {
+                    Some(sim) if self.same_parameters(&snap.values) => sim.clone(),
+                    _ => build(self.model, &snap.values, snap.start_time, &snap.loads)?,
+                };
                 sim.set_state(state.clone()).map_err(param_refusal)?;
                 Some(sim)
             }
@@ -521,6 +526,14 @@ impl Instance {
         self.start_time = snap.start_time;
         self.phase = snap.phase;
         Ok(())
+    }
+}
+
+impl Instance {
+    /// Whether `values` hold the parameter values this instance holds.
+    fn same_parameters(&self, values: &[Option<Value>]) -> bool {
+        let params = self.model.table().iter().filter(|v| matches!(v.role, Role::Parameter { .. }));
+        params.map(|v| v.vr as usize).all(|i| self.values[i] == values[i])
     }
 }
 
