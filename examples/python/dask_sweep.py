@@ -176,14 +176,37 @@ def set_value(slave, var, value):
     setter([var.valueReference], [value])
 
 
-def simulate(fmu, params, duration, step):
+_LOG = {"messages": [], "callbacks": None}
+
+
+def callbacks():
+    """FMI callbacks whose logger keeps the FMU's warnings and errors for the case's error field."""
+    from ctypes import byref
+    from fmpy.fmi2 import defaultCallbacks, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+    if _LOG["callbacks"] is None:
+        def keep(env, name, status, category, message):
+            if status >= 1:  # fmi2Warning and worse, as tailboom keeps them
+                _LOG["messages"].append(message.decode("utf-8", "replace"))
+        cb = fmi2CallbackFunctions()
+        _LOG["logger"] = cb.logger = fmi2CallbackLoggerTYPE(keep)  # referenced: ctypes does not keep it alive
+        cb.allocateMemory, cb.freeMemory = defaultCallbacks.allocateMemory, defaultCallbacks.freeMemory
+        try:  # fmpy's C proxy formats the message's printf arguments first
+            from fmpy.logging import addLoggerProxy
+            addLoggerProxy(byref(cb))
+        except Exception:  # then the raw format string it is
+            pass
+        _LOG["callbacks"] = cb
+    return _LOG["callbacks"]
+
+
+def simulate(unzipped, md, params, duration, step):
     """(time span, tip.w, root.strain, f[1..n], rotor.f, rotor.N) of one case."""
     from fmpy.fmi2 import FMU2Slave
-    unzipped, md = open_fmu(fmu)
     vars_ = {v.name: v for v in md.modelVariables}
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName="dask-sweep")
-    slave.instantiate()
+    _LOG["messages"].clear()
+    slave.instantiate(callbacks=callbacks())
     try:
         slave.setupExperiment(startTime=0.0)
         settings = dict(BASE, **{n: vars_[n].start for n in BASE_FROM_FMU})
@@ -216,13 +239,15 @@ def fmt(v):
     return "" if v is None else repr(float(v)) if isinstance(v, float) else str(v)
 
 
-def run_case(fmu, columns, row, duration, step):
+def run_case(unzipped, md, columns, row, duration, step):
     """The sweep.csv fields of one case: its metrics and error."""
     params = [(n, v) for n, v in zip(columns, row) if v != ""]
     try:
-        span, tip, strain, freqs, rotor_f, blades = simulate(fmu, params, duration, step)
+        span, tip, strain, freqs, rotor_f, blades = simulate(unzipped, md, params, duration, step)
     except Exception as e:  # a refused case is a row with its reason
-        return [""] * len(METRICS) + [f"{type(e).__name__}: {e}".replace("\n", " ")]
+        said = "; ".join(_LOG["messages"])
+        reason = f"TailBoom.fmu: {said}: {e}" if said else f"{type(e).__name__}: {e}"
+        return [""] * len(METRICS) + [reason.replace("\n", " ")]
     margin = rotor_margin(freqs, rotor_f, blades)
     dph = damage(strain) * 3600.0 / span
     values = [max(abs(v) for v in tip), max(abs(v) for v in strain),
@@ -234,7 +259,8 @@ def run_case(fmu, columns, row, duration, step):
 
 
 def run_chunk(fmu, columns, rows, duration, step):
-    return [row + run_case(fmu, columns, row, duration, step) for row in rows]
+    unzipped, md = open_fmu(fmu)
+    return [row + run_case(unzipped, md, columns, row, duration, step) for row in rows]
 
 
 # ---- the sweep ----
