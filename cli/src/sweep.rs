@@ -59,16 +59,22 @@ struct Job<'a> {
     spent: Mutex<[Duration; 3]>,
 }
 
-pub fn run(args: &SweepArgs) -> Result<()> {
+fn read_cases(args: &SweepArgs, fmu: &Fmu) -> Result<Cases> {
     let cases = match (&args.cases, args.grid.is_empty()) {
         (Some(path), true) => Cases::read(path)?,
         (None, false) => Cases::grid(&args.grid)?,
         _ => bail!("give either --cases FILE or --grid NAME=SPEC axes"),
     };
-    let fmu = args.run.open_fmu()?;
+    // A misspelt column would fail every case: refuse it before any runs.
     for name in &cases.columns {
         fmu.parameter(name).with_context(|| format!("case column {name:?}"))?;
     }
+    Ok(cases)
+}
+
+pub fn run(args: &SweepArgs) -> Result<()> {
+    let fmu = args.run.open_fmu()?;
+    let cases = read_cases(args, &fmu)?;
     let header: Vec<String> =
         cases.columns.iter().cloned().chain(args.metrics.columns()).chain(["error".into()]).collect();
     std::fs::create_dir_all(&args.out.out).with_context(|| format!("creating {}", args.out.out.display()))?;
@@ -76,12 +82,8 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     let done = finished_cases(&path, &header, cases.columns.len())?;
     let pending: Vec<usize> = (0..cases.rows.len()).filter(|&k| !done.contains(&cases.rows[k])).collect();
     if !done.is_empty() {
-        println!(
-            "{}: {} cases already there, {} to run",
-            path.display(),
-            cases.rows.len() - pending.len(),
-            pending.len()
-        );
+        let skipped = cases.rows.len() - pending.len();
+        println!("{}: {skipped} cases already there, {} to run", path.display(), pending.len());
     }
     master::capture_messages();
     let job = Job {
