@@ -18,8 +18,8 @@ fn sim(modes: usize, rotor: bool) -> Simulation {
 fn real_boom(modes: usize) -> BoomConfig {
     let mut c = BoomConfig { modes, ..BoomConfig::default() };
     c.structure.taper = true;
-    c.structure.masses[0] = PointMass { mass: 30.0, station: 4.0, rotary: 3.0 };
-    c.structure.masses[1] = PointMass { mass: 10.0, station: 2.6, rotary: 0.2 };
+    c.structure.masses[0] = PointMass { mass: 30.0, station: 4.0, rotary: 3.0, polar: 0.0 };
+    c.structure.masses[1] = PointMass { mass: 10.0, station: 2.6, rotary: 0.2, polar: 0.0 };
     c.structure.root_compliance = 1e-7;
     c
 }
@@ -36,9 +36,9 @@ fn real_boom_modes(c: &mut Criterion) {
             let mut total = 0.0;
             b.iter(|| {
                 total += 1.0;
-                s.set_point_loads(black_box(total), 0.0);
+                s.vertical_mut().set_point_loads(black_box(total), 0.0);
                 s.step(H);
-                black_box(s.tip_deflection())
+                black_box(s.vertical().tip_deflection())
             })
         });
         group.bench_with_input(BenchmarkId::new("F_z and root.a_z", modes), &modes, |b, &n| {
@@ -46,9 +46,9 @@ fn real_boom_modes(c: &mut Criterion) {
             let mut total = 0.0;
             b.iter(|| {
                 total += 1.0;
-                s.set_point_loads_and_root_motion(black_box(total), 0.0, [black_box(1e-3 * total), 0.0]);
+                s.vertical_mut().set_point_loads_and_root_motion(black_box(total), 0.0, [black_box(1e-3 * total), 0.0]);
                 s.step(H);
-                black_box(s.tip_deflection())
+                black_box(s.vertical().tip_deflection())
             })
         });
     }
@@ -63,9 +63,9 @@ fn steps(c: &mut Criterion) {
             let mut total = 0.0;
             b.iter(|| {
                 total += 1.0;
-                s.set_point_loads(black_box(total), 0.0);
+                s.vertical_mut().set_point_loads(black_box(total), 0.0);
                 s.step(H);
-                black_box(s.tip_deflection())
+                black_box(s.vertical().tip_deflection())
             })
         });
         group.bench_with_input(BenchmarkId::new("strips", modes), &modes, |b, &n| {
@@ -75,16 +75,16 @@ fn steps(c: &mut Criterion) {
                 for q in loads.strips.iter_mut() {
                     *q += 1.0;
                 }
-                s.set_loads(black_box(&loads));
+                s.vertical_mut().set_loads(black_box(&loads));
                 s.step(H);
-                black_box(s.tip_deflection())
+                black_box(s.vertical().tip_deflection())
             })
         });
         group.bench_with_input(BenchmarkId::new("rotor", modes), &modes, |b, &n| {
             let mut s = sim(n, true);
             b.iter(|| {
                 s.step(H);
-                black_box(s.tip_deflection())
+                black_box(s.vertical().tip_deflection())
             })
         });
     }

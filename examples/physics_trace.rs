@@ -10,9 +10,9 @@ fn main() {
     config.rotor.enabled = true;
     let mut sim = tailboom::Simulation::new(config).expect("valid configuration");
     println!("time,tip.w");
-    println!("0,{:e}", sim.tip_deflection());
+    println!("0,{:e}", sim.vertical().tip_deflection());
     for k in 1..=steps as usize {
         sim.step(h);
-        println!("{},{:e}", k as f64 * h, sim.tip_deflection());
+        println!("{},{:e}", k as f64 * h, sim.vertical().tip_deflection());
     }
 }

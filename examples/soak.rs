@@ -20,8 +20,8 @@ fn main() {
     // Every mode displaced and moving; higher modes smaller, as in a real response.
     let q: Vec<f64> = (0..modes).map(|n| 2e-3 / (1 + n * n) as f64 * if n % 2 == 0 { 1.0 } else { -1.0 }).collect();
     let q_dot: Vec<f64> = (0..modes).map(|n| 1e-2 / (1 + n) as f64).collect();
-    sim.set_initial_modes(&q, &q_dot);
-    let e0 = sim.energy();
+    sim.vertical_mut().set_initial_modes(&q, &q_dot);
+    let e0 = sim.vertical().energy();
     let frequencies = sim.boom().frequencies();
     println!(
         "soak: {steps} steps of h = {h} s ({:.0} s simulated), {modes} undamped modes ({:.2} … {:.1} Hz), E0 = {e0:.6e} J",
@@ -41,7 +41,7 @@ fn main() {
             sim.step(h);
         }
         done += n;
-        let drift = (sim.energy() / e0 - 1.0).abs();
+        let drift = (sim.vertical().energy() / e0 - 1.0).abs();
         if drift > worst || drift.is_nan() {
             (worst, worst_at) = (drift, done);
         }
@@ -50,7 +50,7 @@ fn main() {
         }
     }
     let seconds = started.elapsed().as_secs_f64();
-    let final_drift = sim.energy() / e0 - 1.0;
+    let final_drift = sim.vertical().energy() / e0 - 1.0;
     println!(
         "soak: energy drift max |E/E0 - 1| = {worst:.3e} (at step {worst_at}), final {final_drift:+.3e}; \
          t = {:.3} s; {:.1} ns/step; limit {LIMIT:e}",

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TailBoom" guid="{c6497c15-3021-bfd3-131b-c1f14815db98}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli cantilever (Batrakov et al. 2017), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TailBoom" guid="{9c3c4707-ae50-203c-6383-d9dd36277dd8}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli cantilever (Batrakov et al. 2017), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TailBoom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -22,6 +22,13 @@
     </Unit>
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N.m/m">
+      <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -351,34 +358,34 @@
     <ScalarVariable name="NomegaBar" valueReference="89" description="Dimensionless blade-passage frequency N Omega t0" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="f[1]" valueReference="90" description="Natural frequency of bending mode 1 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[1]" valueReference="90" description="Natural frequency of vertical bending mode 1 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[2]" valueReference="91" description="Natural frequency of bending mode 2 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[2]" valueReference="91" description="Natural frequency of vertical bending mode 2 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[3]" valueReference="92" description="Natural frequency of bending mode 3 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[3]" valueReference="92" description="Natural frequency of vertical bending mode 3 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[4]" valueReference="93" description="Natural frequency of bending mode 4 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[4]" valueReference="93" description="Natural frequency of vertical bending mode 4 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[5]" valueReference="94" description="Natural frequency of bending mode 5 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[5]" valueReference="94" description="Natural frequency of vertical bending mode 5 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[6]" valueReference="95" description="Natural frequency of bending mode 6 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[6]" valueReference="95" description="Natural frequency of vertical bending mode 6 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[7]" valueReference="96" description="Natural frequency of bending mode 7 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[7]" valueReference="96" description="Natural frequency of vertical bending mode 7 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[8]" valueReference="97" description="Natural frequency of bending mode 8 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[8]" valueReference="97" description="Natural frequency of vertical bending mode 8 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[9]" valueReference="98" description="Natural frequency of bending mode 9 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[9]" valueReference="98" description="Natural frequency of vertical bending mode 9 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[10]" valueReference="99" description="Natural frequency of bending mode 10 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[10]" valueReference="99" description="Natural frequency of vertical bending mode 10 (closed form, or numerical for a tapered, loaded or flexibly held boom)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <ScalarVariable name="taper" valueReference="100" description="false: the equivalent uniform boom; true: tapered, D(x) = (1 + gamma)(D1 + (D2 - D1) x/L), the section formulas evaluated at each x" causality="parameter" variability="fixed" initial="exact">
@@ -468,6 +475,336 @@
     <ScalarVariable name="m_total" valueReference="128" description="Mass of the boom with its concentrated masses" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
+    <ScalarVariable name="G" valueReference="129" description="Shear modulus of the boom material" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="GPa" start="27000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="nModesTorsion" valueReference="130" description="Number of torsion modes kept (1...10)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[1].Jx" valueReference="131" description="Polar inertia of mass 1 about the boom axis (it resists the twist)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[2].Jx" valueReference="132" description="Polar inertia of mass 2 about the boom axis (it resists the twist)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[3].Jx" valueReference="133" description="Polar inertia of mass 3 about the boom axis (it resists the twist)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass[4].Jx" valueReference="134" description="Polar inertia of mass 4 about the boom axis (it resists the twist)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.complianceLat" valueReference="135" description="Rotational flexibility of the root attachment in yaw, v&apos;(0) = c M_lat(0); 0 = clamped" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/(N.m)" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.complianceTorsion" valueReference="136" description="Rotational flexibility of the root attachment in roll, phi(0) = c T(0); 0 = clamped" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/(N.m)" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_y" valueReference="137" description="Total lateral load on the boom (+y), spread by loadShape" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[1]" valueReference="138" description="Lateral load per length on strip 1 of 20, x in [0L/20, 1L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[2]" valueReference="139" description="Lateral load per length on strip 2 of 20, x in [1L/20, 2L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[3]" valueReference="140" description="Lateral load per length on strip 3 of 20, x in [2L/20, 3L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[4]" valueReference="141" description="Lateral load per length on strip 4 of 20, x in [3L/20, 4L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[5]" valueReference="142" description="Lateral load per length on strip 5 of 20, x in [4L/20, 5L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[6]" valueReference="143" description="Lateral load per length on strip 6 of 20, x in [5L/20, 6L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[7]" valueReference="144" description="Lateral load per length on strip 7 of 20, x in [6L/20, 7L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[8]" valueReference="145" description="Lateral load per length on strip 8 of 20, x in [7L/20, 8L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[9]" valueReference="146" description="Lateral load per length on strip 9 of 20, x in [8L/20, 9L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[10]" valueReference="147" description="Lateral load per length on strip 10 of 20, x in [9L/20, 10L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[11]" valueReference="148" description="Lateral load per length on strip 11 of 20, x in [10L/20, 11L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[12]" valueReference="149" description="Lateral load per length on strip 12 of 20, x in [11L/20, 12L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[13]" valueReference="150" description="Lateral load per length on strip 13 of 20, x in [12L/20, 13L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[14]" valueReference="151" description="Lateral load per length on strip 14 of 20, x in [13L/20, 14L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[15]" valueReference="152" description="Lateral load per length on strip 15 of 20, x in [14L/20, 15L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[16]" valueReference="153" description="Lateral load per length on strip 16 of 20, x in [15L/20, 16L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[17]" valueReference="154" description="Lateral load per length on strip 17 of 20, x in [16L/20, 17L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[18]" valueReference="155" description="Lateral load per length on strip 18 of 20, x in [17L/20, 18L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[19]" valueReference="156" description="Lateral load per length on strip 19 of 20, x in [18L/20, 19L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_y[20]" valueReference="157" description="Lateral load per length on strip 20 of 20, x in [19L/20, 20L/20]" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_tip_y" valueReference="158" description="Lateral point force at the tip (+y): the tail rotor&apos;s thrust" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.a_y" valueReference="159" description="Lateral acceleration of the root attachment (+y)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.alpha_lat" valueReference="160" description="Yaw acceleration of the root attachment, positive moving the tip to +y" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_tip" valueReference="161" description="Torque about the boom axis at the tip (tail-rotor thrust x hub height), right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[1]" valueReference="162" description="Torque per length on strip 1 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[2]" valueReference="163" description="Torque per length on strip 2 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[3]" valueReference="164" description="Torque per length on strip 3 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[4]" valueReference="165" description="Torque per length on strip 4 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[5]" valueReference="166" description="Torque per length on strip 5 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[6]" valueReference="167" description="Torque per length on strip 6 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[7]" valueReference="168" description="Torque per length on strip 7 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[8]" valueReference="169" description="Torque per length on strip 8 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[9]" valueReference="170" description="Torque per length on strip 9 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[10]" valueReference="171" description="Torque per length on strip 10 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[11]" valueReference="172" description="Torque per length on strip 11 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[12]" valueReference="173" description="Torque per length on strip 12 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[13]" valueReference="174" description="Torque per length on strip 13 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[14]" valueReference="175" description="Torque per length on strip 14 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[15]" valueReference="176" description="Torque per length on strip 15 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[16]" valueReference="177" description="Torque per length on strip 16 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[17]" valueReference="178" description="Torque per length on strip 17 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[18]" valueReference="179" description="Torque per length on strip 18 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[19]" valueReference="180" description="Torque per length on strip 19 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_x[20]" valueReference="181" description="Torque per length on strip 20 of 20, right-handed about +x" causality="input" variability="continuous">
+      <Real unit="N.m/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.alpha_x" valueReference="182" description="Roll acceleration of the root attachment, positive as the twist" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.v" valueReference="183" description="Lateral tip deflection v(L), +y, relative to the root" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.v_dot" valueReference="184" description="Lateral tip velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.v_ddot" valueReference="185" description="Lateral tip acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[1]" valueReference="186" description="Lateral deflection at the centre of strip 1 of 20, x = 1L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[2]" valueReference="187" description="Lateral deflection at the centre of strip 2 of 20, x = 3L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[3]" valueReference="188" description="Lateral deflection at the centre of strip 3 of 20, x = 5L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[4]" valueReference="189" description="Lateral deflection at the centre of strip 4 of 20, x = 7L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[5]" valueReference="190" description="Lateral deflection at the centre of strip 5 of 20, x = 9L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[6]" valueReference="191" description="Lateral deflection at the centre of strip 6 of 20, x = 11L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[7]" valueReference="192" description="Lateral deflection at the centre of strip 7 of 20, x = 13L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[8]" valueReference="193" description="Lateral deflection at the centre of strip 8 of 20, x = 15L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[9]" valueReference="194" description="Lateral deflection at the centre of strip 9 of 20, x = 17L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[10]" valueReference="195" description="Lateral deflection at the centre of strip 10 of 20, x = 19L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[11]" valueReference="196" description="Lateral deflection at the centre of strip 11 of 20, x = 21L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[12]" valueReference="197" description="Lateral deflection at the centre of strip 12 of 20, x = 23L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[13]" valueReference="198" description="Lateral deflection at the centre of strip 13 of 20, x = 25L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[14]" valueReference="199" description="Lateral deflection at the centre of strip 14 of 20, x = 27L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[15]" valueReference="200" description="Lateral deflection at the centre of strip 15 of 20, x = 29L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[16]" valueReference="201" description="Lateral deflection at the centre of strip 16 of 20, x = 31L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[17]" valueReference="202" description="Lateral deflection at the centre of strip 17 of 20, x = 33L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[18]" valueReference="203" description="Lateral deflection at the centre of strip 18 of 20, x = 35L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[19]" valueReference="204" description="Lateral deflection at the centre of strip 19 of 20, x = 37L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[20]" valueReference="205" description="Lateral deflection at the centre of strip 20 of 20, x = 39L/40" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.Q_lat" valueReference="206" description="Lateral root shear by force summation (+y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.M_lat" valueReference="207" description="Lateral root bending moment by force summation (EI v&apos;&apos;(0) when clamped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.strain_lat" valueReference="208" description="Lateral root bending strain at the -y fibre, tension positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/m" displayUnit="µε"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.phi" valueReference="209" description="Tip twist, right-handed about +x, relative to the root" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip.phi_dot" valueReference="210" description="Tip twist rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.T" valueReference="211" description="Root torque by force summation, applied and inertial" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.tau" valueReference="212" description="Bredt shear stress in the root skin, T/(2 A delta), A = pi D^2/4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="root.strain_max" valueReference="213" description="Peak bending strain round the root section, sqrt(strain^2 + strain_lat^2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/m" displayUnit="µε"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[1].strain_max" valueReference="214" description="Peak bending strain round the section at gauge 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/m" displayUnit="µε"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[2].strain_max" valueReference="215" description="Peak bending strain round the section at gauge 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/m" displayUnit="µε"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[3].strain_max" valueReference="216" description="Peak bending strain round the section at gauge 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/m" displayUnit="µε"/>
+    </ScalarVariable>
+    <ScalarVariable name="gauge[4].strain_max" valueReference="217" description="Peak bending strain round the section at gauge 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/m" displayUnit="µε"/>
+    </ScalarVariable>
+    <ScalarVariable name="GJ" valueReference="218" description="Torsional rigidity G (pi/4) D^3 delta (Bredt; of the root section when tapered)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat[1]" valueReference="219" description="Natural frequency of lateral bending mode 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat[2]" valueReference="220" description="Natural frequency of lateral bending mode 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat[3]" valueReference="221" description="Natural frequency of lateral bending mode 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat[4]" valueReference="222" description="Natural frequency of lateral bending mode 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat[5]" valueReference="223" description="Natural frequency of lateral bending mode 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat[6]" valueReference="224" description="Natural frequency of lateral bending mode 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat[7]" valueReference="225" description="Natural frequency of lateral bending mode 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat[8]" valueReference="226" description="Natural frequency of lateral bending mode 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat[9]" valueReference="227" description="Natural frequency of lateral bending mode 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat[10]" valueReference="228" description="Natural frequency of lateral bending mode 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_tor[1]" valueReference="229" description="Natural frequency of torsion mode 1" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_tor[2]" valueReference="230" description="Natural frequency of torsion mode 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_tor[3]" valueReference="231" description="Natural frequency of torsion mode 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_tor[4]" valueReference="232" description="Natural frequency of torsion mode 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_tor[5]" valueReference="233" description="Natural frequency of torsion mode 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_tor[6]" valueReference="234" description="Natural frequency of torsion mode 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_tor[7]" valueReference="235" description="Natural frequency of torsion mode 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_tor[8]" valueReference="236" description="Natural frequency of torsion mode 8" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_tor[9]" valueReference="237" description="Natural frequency of torsion mode 9" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_tor[10]" valueReference="238" description="Natural frequency of torsion mode 10" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -516,6 +853,41 @@
       <Unknown index="126" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
       <Unknown index="127" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
       <Unknown index="128" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="208" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="209" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="213" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="214" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="215" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="216" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="217" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="218" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="48" dependencies=""/>
@@ -561,16 +933,16 @@
       <Unknown index="88" dependencies="2 3 4 5 6 7 9 11 12 101"/>
       <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 101"/>
       <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 20 21 101"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
       <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
       <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
       <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
@@ -579,7 +951,63 @@
       <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
       <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
       <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 102 105 108 111"/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="208" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="209" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="213" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="215" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="217" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="219" dependencies="2 3 4 11 101 130"/>
+      <Unknown index="220" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 136"/>
+      <Unknown index="221" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 136"/>
+      <Unknown index="222" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 136"/>
+      <Unknown index="223" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 136"/>
+      <Unknown index="224" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 136"/>
+      <Unknown index="225" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 136"/>
+      <Unknown index="226" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 136"/>
+      <Unknown index="227" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 136"/>
+      <Unknown index="228" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 136"/>
+      <Unknown index="229" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 101 102 103 104 105 106 107 108 109 110 111 112 113 136"/>
+      <Unknown index="230" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
+      <Unknown index="231" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
+      <Unknown index="232" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
+      <Unknown index="233" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
+      <Unknown index="234" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
+      <Unknown index="235" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
+      <Unknown index="236" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
+      <Unknown index="237" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
+      <Unknown index="238" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
+      <Unknown index="239" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -15,6 +15,6 @@ pub mod physics;
 pub use error::ParamError;
 pub use physics::{boom, load, modes, oscillator, section, simulation};
 pub use physics::{
-    Boom, BoomConfig, BoomGeometry, BoomState, LoadShape, Loads, ModeShape, PointMass, RootLoads, Roots, RotorLoad,
-    Section, Simulation, GAUGES, MASSES, MAX_MODES, STRIPS,
+    Boom, BoomConfig, BoomGeometry, BoomState, LoadShape, Loads, ModeShape, Plane, PointMass, RootLoads, Roots,
+    RotorLoad, Section, Simulation, GAUGES, MASSES, MAX_MODES, STRIPS,
 };

@@ -586,7 +586,7 @@ fn null_arrays_with_elements_are_refused() {
         assert_eq!(fmi2GetFMUstate(fmu.c, &mut s), OK);
         assert_eq!(fmi2SerializedFMUstateSize(fmu.c, s, null_mut()), ERROR);
         fmu.logged(&["fmi2SerializedFMUstateSize", "size is NULL"]);
-        assert_eq!(fmi2SerializeFMUstate(fmu.c, s, null_mut(), 4096), ERROR);
+        assert_eq!(fmi2SerializeFMUstate(fmu.c, s, null_mut(), 1 << 16), ERROR);
         fmu.logged(&["fmi2SerializeFMUstate", "serializedState is NULL"]);
         assert_eq!(fmi2DeSerializeFMUstate(fmu.c, null(), 10, &mut s), ERROR);
         fmu.logged(&["fmi2DeSerializeFMUstate", "serializedState is NULL"]);

@@ -51,7 +51,7 @@ fn rotor_trace_equals_the_physics_core() {
     for k in 0..4000 {
         inst.do_step(k as f64 * h, h, true).unwrap();
         core.step(h);
-        worst = worst.max((real(&mut inst, tip) - core.tip_deflection()).abs());
+        worst = worst.max((real(&mut inst, tip) - core.vertical().tip_deflection()).abs());
     }
     assert!(worst < 1e-12 * 5e-4, "max |FMU − core| = {worst:e} m over 4000 steps");
 }

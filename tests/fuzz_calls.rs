@@ -456,7 +456,7 @@ impl<'a> Harness<'a> {
         let rates: Vec<f64> = table()
             .iter()
             .map(|v| match v.role {
-                Role::Input(input) => load_of(&snap.rates, input),
+                Role::Input(input) => input.load.of(&snap.rates[input.plane as usize]),
                 _ => 0.0,
             })
             .collect();
@@ -464,23 +464,21 @@ impl<'a> Harness<'a> {
         for v in table() {
             if let Role::Input(input) = v.role {
                 let value = snap.values[v.vr as usize].map(Value::as_f64);
-                ensure!(value == Some(load_of(&snap.loads, input)), "{} value {value:?} is not the held load", v.name);
+                let held = input.load.of(&snap.loads[input.plane as usize]);
+                ensure!(value == Some(held), "{} value {value:?} is not the held load", v.name);
             }
         }
         match (&snap.boom, m.phase) {
             (Some(boom), _) => {
-                ensure!(
-                    boom.loads == snap.loads,
-                    "the boom's loads are not the inputs: {:?} vs {:?}",
-                    boom.loads,
-                    snap.loads
-                );
-                ensure!(boom.rates == snap.rates, "the boom's rates are not the inputs' rates");
+                let families = [&boom.vertical, &boom.lateral, &boom.torsion];
+                let loads = families.map(|f| f.loads);
+                ensure!(loads == snap.loads, "the boom's loads are not the inputs: {:?} vs {:?}", loads, snap.loads);
+                ensure!(families.map(|f| f.rates) == snap.rates, "the boom's rates are not the inputs' rates");
                 if matches!(m.phase, Phase::StepComplete | Phase::Terminated) {
                     ensure!(on_time(boom.time, m.time), "time {} s, model {} s", boom.time, m.time);
                 } else {
                     ensure!(boom.time == snap.start_time, "boom at {} before the start {}", boom.time, snap.start_time);
-                    let at_rest = boom.q.iter().chain(&boom.q_dot).all(|x| *x == 0.0);
+                    let at_rest = families.iter().flat_map(|f| f.q.iter().chain(&f.q_dot)).all(|x| *x == 0.0);
                     ensure!(at_rest, "the boom moves before step mode: {boom:?}");
                 }
             }
@@ -884,17 +882,6 @@ impl Drop for Harness<'_> {
 
 fn last_error() -> String {
     LAST_ERROR.lock().unwrap_or_else(|e| e.into_inner()).clone()
-}
-
-fn load_of(loads: &tailboom::Loads, input: tailboom::fmi::variables::Input) -> f64 {
-    use tailboom::fmi::variables::Input;
-    match input {
-        Input::Total => loads.total,
-        Input::Tip => loads.tip,
-        Input::Strip(i) => loads.strips[i],
-        Input::RootAcceleration => loads.root_motion[0],
-        Input::RootAngular => loads.root_motion[1],
-    }
 }
 
 /// Values read from parameters and inputs are the model's.

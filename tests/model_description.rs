@@ -66,8 +66,50 @@ fn outputs_feed_through_only_where_the_physics_does() {
     let outputs = &xml[xml.find("<Outputs>").unwrap()..xml.find("</Outputs>").unwrap()];
     let count = table().iter().filter(|v| matches!(v.role, Role::Output(_))).count();
     assert_eq!(outputs.matches("<Unknown").count(), count);
-    let with_inputs =
-        outputs.lines().filter(|l| l.contains("dependencies=\"") && !l.contains("dependencies=\"\"")).count();
-    let gauges = 2 * tailboom::GAUGES;
-    assert_eq!(with_inputs, 4 + gauges, "tip.w_ddot, root.M, root.Q, root.strain and gauge[k].M, .strain feed through");
+    // index → name, and each output's listed dependencies by name
+    let name = |i: &str| table()[i.parse::<usize>().unwrap() - 1].name.clone();
+    let deps: std::collections::HashMap<String, Vec<String>> = outputs
+        .lines()
+        .filter(|l| l.contains("<Unknown"))
+        .map(|l| {
+            let attr = |a: &str| l.split(&format!("{a}=\"")).nth(1).unwrap().split('"').next().unwrap().to_string();
+            (name(&attr("index")), attr("dependencies").split_whitespace().map(name).collect())
+        })
+        .collect();
+    let inputs = |prefixes: &[&str]| -> Vec<String> {
+        let mut v: Vec<String> = table()
+            .iter()
+            .filter(|v| matches!(v.role, Role::Input(_)) && prefixes.iter().any(|p| v.name.starts_with(p)))
+            .map(|v| v.name.clone())
+            .collect();
+        v.sort();
+        v
+    };
+    let vertical = inputs(&["F_z", "q_z[", "F_tip_z", "root.a_z", "root.alpha"]);
+    let vertical: Vec<String> = vertical.into_iter().filter(|n| n != "root.alpha_lat" && n != "root.alpha_x").collect();
+    let lateral = inputs(&["F_y", "q_y[", "F_tip_y", "root.a_y", "root.alpha_lat"]);
+    let torsion = inputs(&["T_tip", "t_x[", "root.alpha_x"]);
+    assert_eq!((vertical.len(), lateral.len(), torsion.len()), (24, 24, 22));
+    let sorted = |n: &str| {
+        let mut d = deps[n].clone();
+        d.sort();
+        d
+    };
+    for n in ["tip.w_ddot", "root.M", "root.Q", "root.strain", "gauge[1].M", "gauge[4].strain"] {
+        assert_eq!(sorted(n), vertical, "{n}");
+    }
+    for n in ["tip.v_ddot", "root.M_lat", "root.Q_lat", "root.strain_lat"] {
+        assert_eq!(sorted(n), lateral, "{n}");
+    }
+    for n in ["root.T", "root.tau"] {
+        assert_eq!(sorted(n), torsion, "{n}");
+    }
+    let mut both = [vertical, lateral].concat();
+    both.sort();
+    assert_eq!(sorted("root.strain_max"), both);
+    for n in ["tip.w", "tip.v", "tip.phi", "w[3]", "v[3]", "q[1]", "tip.relDeflection"] {
+        assert!(deps[n].is_empty(), "{n} has no feedthrough");
+    }
+    let fed = deps.values().filter(|d| !d.is_empty()).count();
+    assert_eq!(fed, 4 + 2 * tailboom::GAUGES + 4 + 2 + 1 + tailboom::GAUGES, "nothing else feeds through");
 }

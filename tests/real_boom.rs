@@ -10,8 +10,8 @@ use tailboom::{BoomConfig, Loads, PointMass, Simulation, STRIPS};
 fn real_boom(modes: usize, zeta: f64) -> BoomConfig {
     let mut c = BoomConfig { modes, zeta, ..BoomConfig::default() };
     c.structure.taper = true;
-    c.structure.masses[0] = PointMass { mass: 30.0, station: 4.0, rotary: 3.0 };
-    c.structure.masses[1] = PointMass { mass: 10.0, station: 2.6, rotary: 0.2 };
+    c.structure.masses[0] = PointMass { mass: 30.0, station: 4.0, rotary: 3.0, polar: 0.0 };
+    c.structure.masses[1] = PointMass { mass: 10.0, station: 2.6, rotary: 0.2, polar: 0.0 };
     c.structure.root_compliance = 1e-7;
     c
 }
@@ -19,7 +19,7 @@ fn real_boom(modes: usize, zeta: f64) -> BoomConfig {
 /// Runs a heavily damped boom to rest under constant loads.
 fn at_rest(config: BoomConfig, loads: &Loads) -> Simulation {
     let mut sim = Simulation::new(config).unwrap();
-    sim.set_loads(loads);
+    sim.vertical_mut().set_loads(loads);
     for _ in 0..400 {
         sim.step(0.01);
     }
@@ -48,27 +48,30 @@ fn root_loads_at_rest_are_the_exact_statics_for_any_mode_count() {
     let l = 4.0;
     for modes in [1, 4, 10] {
         let config = real_boom(modes, 0.9);
-        let tip = at_rest(config.clone(), &Loads { tip: 1000.0, ..Loads::default() }).root_loads();
+        let tip = at_rest(config.clone(), &Loads { tip: 1000.0, ..Loads::default() }).vertical().root_loads();
         assert!(close(tip.moment, 1000.0 * l, 1e-9) && close(tip.shear, 1000.0, 1e-9), "{modes} modes: {tip:?}");
         let q = 250.0;
-        let uniform = at_rest(config.clone(), &Loads { strips: [q; STRIPS], ..Loads::default() }).root_loads();
+        let uniform =
+            at_rest(config.clone(), &Loads { strips: [q; STRIPS], ..Loads::default() }).vertical().root_loads();
         assert!(close(uniform.moment, q * l * l / 2.0, 1e-9), "{modes} modes: {uniform:?}");
         assert!(close(uniform.shear, q * l, 1e-9), "{modes} modes: {uniform:?}");
         // A fuselage accelerating up at a: the attachment carries −(mass)·a and −(first moment)·a.
         let a = 9.81;
-        let base = at_rest(config.clone(), &Loads { root_motion: [a, 0.0], ..Loads::default() }).root_loads();
+        let base =
+            at_rest(config.clone(), &Loads { root_motion: [a, 0.0], ..Loads::default() }).vertical().root_loads();
         let mass = integral(|x| section(&config, x).0, 0.0, l) + 40.0;
         let first = integral(|x| x * section(&config, x).0, 0.0, l) + 30.0 * 4.0 + 10.0 * 2.6;
         assert!(close(base.shear, -mass * a, 1e-9), "{modes} modes: {} vs {}", base.shear, -mass * a);
         assert!(close(base.moment, -first * a, 1e-9), "{modes} modes: {} vs {}", base.moment, -first * a);
         // A steady pitch acceleration α: −(first moment)·α and −(second moment + ΣJ)·α.
         let alpha = 2.0;
-        let pitch = at_rest(config.clone(), &Loads { root_motion: [0.0, alpha], ..Loads::default() }).root_loads();
+        let pitch =
+            at_rest(config.clone(), &Loads { root_motion: [0.0, alpha], ..Loads::default() }).vertical().root_loads();
         let second = integral(|x| x * x * section(&config, x).0, 0.0, l) + 30.0 * 16.0 + 10.0 * 2.6 * 2.6 + 3.2;
         assert!(close(pitch.shear, -first * alpha, 1e-9), "{modes} modes: {pitch:?}");
         assert!(close(pitch.moment, -second * alpha, 1e-9), "{modes} modes: {pitch:?}");
         let sim = Simulation::new(config).unwrap();
-        assert!(close(sim.boom().rigid[0], mass, 1e-12), "m_total {} vs {mass}", sim.boom().rigid[0]);
+        assert!(close(sim.boom().vertical.rigid[0], mass, 1e-12), "m_total {} vs {mass}", sim.boom().vertical.rigid[0]);
     }
 }
 
@@ -84,13 +87,13 @@ fn gauge_moments_at_rest_are_the_statics_outboard_of_the_gauge() {
             + 30.0 * (l - s)
             + if 2.6 > s { 10.0 * (2.6 - s) } else { 0.0 };
         let want = 500.0 * (l - s) + 100.0 * (l - s).powi(2) / 2.0 - inertia * a;
-        let got = sim.gauge_moment(k);
+        let got = sim.vertical().gauge_moment(k);
         assert!(close(got, want, 1e-9), "gauge {} at {s} m: {got} vs {want}", k + 1);
         let (d, ei) = {
             let sec = config.geometry.tapered_section(s / l).unwrap();
             (sec.diameter, sec.rigidity)
         };
-        assert!(close(sim.gauge_strain(k), 0.5 * d * want / ei, 1e-9));
+        assert!(close(sim.vertical().gauge_strain(k), 0.5 * d * want / ei, 1e-9));
     }
 }
 
@@ -106,9 +109,10 @@ fn tip_deflection_at_rest_converges_to_the_exact_static_deflection() {
     let mut last = f64::INFINITY;
     for modes in 1..=10 {
         let sim = at_rest(real_boom(modes, 0.9), &Loads { tip: force, ..Loads::default() });
-        let w = sim.tip_deflection();
+        let w = sim.vertical().tip_deflection();
         // The modal static sum: Σ φ_n(1) f_n / ω_n².
-        let sum: f64 = sim.boom().modes.iter().map(|m| m.tip * m.per_tip * force / m.oscillator.omega.powi(2)).sum();
+        let sum: f64 =
+            sim.boom().vertical.modes.iter().map(|m| m.tip * m.per_tip * force / m.oscillator.omega.powi(2)).sum();
         assert!(close(w, sum, 1e-11), "{modes} modes: {w} vs static sum {sum}");
         let err = (w / exact - 1.0).abs();
         println!("  {modes:<6} {:<14.9} {err:.2e}", 1e3 * w);
@@ -128,7 +132,7 @@ fn rotor_traces_at_any_step_agree_on_the_generalised_boom() {
         for k in 1..=steps {
             sim.step(h);
             if k % every == 0 {
-                out.push(sim.tip_deflection());
+                out.push(sim.vertical().tip_deflection());
             }
         }
         out
@@ -144,19 +148,22 @@ fn rotor_traces_at_any_step_agree_on_the_generalised_boom() {
 #[test]
 fn undamped_free_vibration_conserves_energy() {
     let mut sim = Simulation::new(real_boom(10, 0.0)).unwrap();
-    sim.set_initial_modes(&[1e-3, 2e-4, 1e-4], &[0.0, 0.05, 0.0]);
-    let e0 = sim.energy();
+    sim.vertical_mut().set_initial_modes(&[1e-3, 2e-4, 1e-4], &[0.0, 0.05, 0.0]);
+    let e0 = sim.vertical().energy();
     for _ in 0..100_000 {
         sim.step(1e-3);
     }
-    assert!((sim.energy() / e0 - 1.0).abs() < 1e-11, "{} vs {e0}", sim.energy());
+    assert!((sim.vertical().energy() / e0 - 1.0).abs() < 1e-11, "{} vs {e0}", sim.vertical().energy());
 }
 
 #[test]
 fn the_paper_boom_warns_of_mode_2_near_8_per_rev_and_a_stiffened_one_does_not() {
     let sim = Simulation::new(BoomConfig::default()).unwrap();
-    let near = sim.boom().near_rotor_orders();
-    assert_eq!(near.len(), 1, "{near:?}");
+    let all = sim.boom().near_rotor_orders();
+    // The lateral plane, the same structure, is flagged alike; torsion is far off.
+    assert_eq!(all.len(), 2, "{all:?}");
+    assert_eq!(all.iter().filter(|n| n.plane == tailboom::Plane::Lateral && n.mode == 2).count(), 1);
+    let near: Vec<_> = all.into_iter().filter(|n| n.plane == tailboom::Plane::Vertical).collect();
     let n = near[0];
     assert_eq!((n.mode, n.order), (2, 8));
     assert!((n.order_frequency - 8.0 * 6.023).abs() < 1e-12);
@@ -165,13 +172,14 @@ fn the_paper_boom_warns_of_mode_2_near_8_per_rev_and_a_stiffened_one_does_not() 
     stiff.geometry.gamma = 0.224; // Table 3 variant 1: f2 well above 8/rev
     let f = Simulation::new(stiff.clone()).unwrap().boom().frequencies();
     let expected = f.iter().any(|f| [1.0, 4.0, 8.0].iter().any(|o| (f / (o * 6.023) - 1.0).abs() <= 0.1));
-    assert_eq!(!Simulation::new(stiff).unwrap().boom().near_rotor_orders().is_empty(), expected, "{f:?}");
+    let flagged = Simulation::new(stiff).unwrap().boom().near_rotor_orders();
+    assert_eq!(flagged.iter().any(|n| n.plane == tailboom::Plane::Vertical), expected, "{f:?}");
 }
 
 #[test]
 fn bad_structure_parameters_are_refused_by_name() {
     let cases: [(fn(&mut BoomConfig), &str); 6] = [
-        (|c| c.structure.masses[2] = PointMass { mass: 5.0, station: 4.5, rotary: 0.0 }, "mass[3].x"),
+        (|c| c.structure.masses[2] = PointMass { mass: 5.0, station: 4.5, rotary: 0.0, polar: 0.0 }, "mass[3].x"),
         (|c| c.structure.masses[0].mass = -1.0, "mass[1].m"),
         (|c| c.structure.masses[3].rotary = f64::NAN, "mass[4].J"),
         (|c| c.structure.root_compliance = -1e-6, "root.compliance"),

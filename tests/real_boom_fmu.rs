@@ -32,8 +32,8 @@ const REAL: [(&str, f64); 7] = [
 fn config() -> BoomConfig {
     let mut c = BoomConfig { zeta: 0.02, ..BoomConfig::default() };
     c.structure.taper = true;
-    c.structure.masses[0] = PointMass { mass: 30.0, station: 4.0, rotary: 3.0 };
-    c.structure.masses[1] = PointMass { mass: 10.0, station: 2.6, rotary: 0.2 };
+    c.structure.masses[0] = PointMass { mass: 30.0, station: 4.0, rotary: 3.0, polar: 0.0 };
+    c.structure.masses[1] = PointMass { mass: 10.0, station: 2.6, rotary: 0.2, polar: 0.0 };
     c.structure.root_compliance = 1e-7;
     c
 }
@@ -68,19 +68,19 @@ fn the_fmu_runs_the_physics_core_of_the_real_boom() {
     for k in 0..2000 {
         let (force, accel) = (800.0 * (0.013 * k as f64).sin(), 2.0 * (0.029 * k as f64).cos());
         inst.set_real(&[f_z, a_z], &[force, accel]).unwrap();
-        core.set_loads(&Loads { total: force, root_motion: [accel, 0.0], ..Loads::default() });
+        core.vertical_mut().set_loads(&Loads { total: force, root_motion: [accel, 0.0], ..Loads::default() });
         inst.do_step(k as f64 * h, h, true).unwrap();
         core.step(h);
         let got = reals(&mut inst, &outs);
         let want = [
-            core.tip_deflection(),
-            core.root_loads().moment,
-            core.root_loads().shear,
-            core.gauge_moment(1),
-            core.gauge_strain(2),
-            core.tip_acceleration(),
+            core.vertical().tip_deflection(),
+            core.vertical().root_loads().moment,
+            core.vertical().root_loads().shear,
+            core.vertical().gauge_moment(1),
+            core.vertical().gauge_strain(2),
+            core.vertical().tip_acceleration(),
             core.boom().frequencies()[0],
-            core.boom().rigid[0],
+            core.boom().vertical.rigid[0],
         ];
         for ((n, g), w) in names.iter().zip(&got).zip(want) {
             assert_eq!(*g, w, "{n} at step {k}");

@@ -1,14 +1,14 @@
 //! The static limit against beam theory, and the paper's §5 results.
 
 use std::f64::consts::PI;
-use tailboom_analysis::{amplitude, beat_period};
 use tailboom::{BoomConfig, LoadShape, Loads, Roots, Simulation};
+use tailboom_analysis::{amplitude, beat_period};
 
 /// Runs a damped boom (ζ = 0.3) under a constant load until it is at rest.
 fn at_rest(modes: usize, shape: LoadShape, loads: Loads) -> Simulation {
     let config = BoomConfig { modes, zeta: 0.3, load_shape: shape, ..BoomConfig::default() };
     let mut sim = Simulation::new(config).unwrap();
-    sim.set_loads(&loads);
+    sim.vertical_mut().set_loads(&loads);
     for _ in 0..300 {
         sim.step(0.01);
     }
@@ -20,19 +20,19 @@ fn static_root_moment_is_exact_with_one_mode() {
     let force = 1234.0;
     let length = 4.0;
     let half_sine = at_rest(1, LoadShape::HalfSine, Loads { total: force, ..Loads::default() });
-    let m = half_sine.root_loads();
+    let m = half_sine.vertical().root_loads();
     assert!((m.moment / (force * length / 2.0) - 1.0).abs() < 1e-9, "M = {}", m.moment);
     assert!((m.shear / force - 1.0).abs() < 1e-9, "Q = {}", m.shear);
     // uniform q [N/m] given as the total F_z = qL: M = qL²/2
     let q = 50.0;
     let uniform = at_rest(1, LoadShape::Uniform, Loads { total: q * length, ..Loads::default() });
-    let m = uniform.root_loads().moment;
+    let m = uniform.vertical().root_loads().moment;
     assert!((m / (q * length * length / 2.0) - 1.0).abs() < 1e-9, "M = {m}");
     // a tip force: M = F L
     let tip = at_rest(1, LoadShape::HalfSine, Loads { tip: 100.0, ..Loads::default() });
-    assert!((tip.root_loads().moment / 400.0 - 1.0).abs() < 1e-9);
+    assert!((tip.vertical().root_loads().moment / 400.0 - 1.0).abs() < 1e-9);
     // the mode-curvature moment EI w''(0) is far off with one mode
-    let curvature = half_sine.curvature_root_moment();
+    let curvature = half_sine.vertical().curvature_root_moment(half_sine.boom().section.rigidity);
     assert!((curvature / (force * length / 2.0) - 1.0).abs() > 1e-2, "EI w''(0) = {curvature}");
 }
 
@@ -43,7 +43,11 @@ fn strip_loads_sum_to_their_resultant_moment() {
     strips[19] = -40.0; // on (3.8 m, 4.0 m): −8 N at 3.9 m
     let sim = at_rest(2, LoadShape::HalfSine, Loads { strips, ..Loads::default() });
     let expected = 20.0 * 0.9 - 8.0 * 3.9;
-    assert!((sim.root_loads().moment - expected).abs() < 1e-9 * 20.0, "{}", sim.root_loads().moment);
+    assert!(
+        (sim.vertical().root_loads().moment - expected).abs() < 1e-9 * 20.0,
+        "{}",
+        sim.vertical().root_loads().moment
+    );
 }
 
 /// Exact static tip deflections of EI w'''' = p(x), clamped–free.
@@ -66,7 +70,7 @@ fn static_tip_deflection_converges_with_modes() {
         for modes in 1..=10 {
             let sim = at_rest(modes, shape, Loads { total: 1000.0, ..Loads::default() });
             let exact = exact_static_tip(shape, 1000.0, &sim);
-            errors.push((sim.tip_deflection() / exact - 1.0).abs());
+            errors.push((sim.vertical().tip_deflection() / exact - 1.0).abs());
         }
         eprintln!(
             "{shape:?}: relative static tip error for 1…10 modes: {:?}",
@@ -87,7 +91,7 @@ fn paper_run(gamma: f64, h: f64, until: f64) -> (Simulation, Vec<f64>) {
     let trace = (0..steps)
         .map(|_| {
             sim.step(h);
-            sim.tip_deflection()
+            sim.vertical().tip_deflection()
         })
         .collect();
     (sim, trace)
@@ -113,7 +117,7 @@ fn trace_does_not_depend_on_the_step_size() {
                 }
                 sim.step(second as f64 - sim.time());
             }
-            let (wa, wb) = (a.tip_deflection(), b.tip_deflection());
+            let (wa, wb) = (a.vertical().tip_deflection(), b.vertical().tip_deflection());
             assert!((wa - wb).abs() < 1e-10 * 5e-4, "γ={gamma} t={second}: {wa} vs {wb}");
         }
     }

@@ -69,7 +69,7 @@ impl Spectra {
             .or_insert_with(|| {
                 let mut config = BoomConfig { modes: MAX_MODES, ..self.base.clone() };
                 config.geometry.gamma = gamma;
-                Boom::new(config).map_or_else(|_| vec![f64::NAN; MAX_MODES], |b| b.spectrum)
+                Boom::new(config).map_or_else(|_| vec![f64::NAN; MAX_MODES], |b| b.vertical.spectrum.clone())
             })
             .clone()
     }

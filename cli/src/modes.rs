@@ -10,7 +10,7 @@ use crate::{BeamArgs, OutArgs};
 use anyhow::{anyhow, bail, Result};
 use clap::Args;
 use tailboom::modes::root;
-use tailboom::{Boom, BoomConfig, Roots, MAX_MODES};
+use tailboom::{Boom, BoomConfig, Plane, Roots, MAX_MODES};
 
 #[derive(Args, Debug)]
 pub struct ModesArgs {
@@ -37,7 +37,8 @@ pub fn run(args: &ModesArgs) -> Result<()> {
     } else {
         real_table(args, &boom)?;
     }
-    for near in boom.near_rotor_orders().iter().filter(|n| n.mode <= args.modes) {
+    let vertical = boom.near_rotor_orders().into_iter().filter(|n| n.plane == Plane::Vertical && n.mode <= args.modes);
+    for near in vertical {
         println!(
             "  warning: mode {} at {:.3} Hz is within 10 % of {}/rev ({:.3} Hz): margin {:+.1} %",
             near.mode,
@@ -53,7 +54,7 @@ pub fn run(args: &ModesArgs) -> Result<()> {
     let area = plot::canvas(&path, (1200, 800))?;
     let lines: Vec<Line> = (1..=4)
         .map(|n| {
-            let mode = &boom.modes[n - 1];
+            let mode = &boom.vertical.modes[n - 1];
             let points = (0..=200).map(|i| i as f64 / 200.0).map(|x| (x, mode.shape.value(x))).collect();
             let f = mode.oscillator.omega / std::f64::consts::TAU;
             Line { label: format!("X{n}  ({f:.3} Hz)"), points, color: PALETTE[n - 1], dashed: false }
@@ -114,14 +115,14 @@ fn real_table(args: &ModesArgs, boom: &Boom) -> Result<()> {
         args.beam.label()?,
         if c.taper { "" } else { "no " },
         c.root_compliance,
-        boom.rigid[0]
+        boom.vertical.rigid[0]
     );
     for (k, m) in c.masses.iter().enumerate().filter(|(_, m)| m.is_present()) {
         println!("  mass[{}]: {} kg at x = {} m, J = {} kg·m²", k + 1, m.mass, m.station, m.rotary);
     }
     println!("\n  n   f real boom [Hz]  f bare boom [Hz]  change");
     for n in 1..=args.modes {
-        let (real, bare) = (boom.spectrum[n - 1], natural_frequency(&s, n, Roots::Exact));
+        let (real, bare) = (boom.vertical.spectrum[n - 1], natural_frequency(&s, n, Roots::Exact));
         println!("{n:>3}  {real:>16.4}  {bare:>16.4}  {:>+7.2} %", 100.0 * (real - bare) / bare);
     }
     Ok(())

@@ -3,11 +3,13 @@
 //! delegates the physics to [`Simulation`]. The C ABI only guards and translates.
 
 use super::model::Model;
+use super::readout;
 use super::snapshot::Snapshot;
-use super::variables::{Derived, Input, Kind, Output, Role, Value, Variable};
+use super::variables::{Kind, Load, Role, Value, Variable};
 use crate::physics::boom::{BoomConfig, MAX_MODES};
 use crate::physics::load::Loads;
 use crate::physics::simulation::Simulation;
+use crate::physics::structure::Plane;
 
 /// FMI status codes (fmi2Status).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -86,8 +88,9 @@ pub struct Instance {
     enabled: [bool; CATEGORIES.len()],
     /// Values of parameters and inputs, by value reference (None elsewhere).
     values: Vec<Option<Value>>,
-    loads: Loads,
-    rates: Loads,
+    /// Held loads and their rates, per family (vertical, lateral, torsion).
+    loads: [Loads; 3],
+    rates: [Loads; 3],
     start_time: f64,
     /// The boom; rebuilt when parameters change before step mode.
     sim: Option<Simulation>,
@@ -103,8 +106,8 @@ impl Instance {
             logging_on,
             enabled: [true; CATEGORIES.len()],
             values: Vec::new(),
-            loads: Loads::default(),
-            rates: Loads::default(),
+            loads: [Loads::default(); 3],
+            rates: [Loads::default(); 3],
             start_time: 0.0,
             sim: None,
         };
@@ -178,47 +181,12 @@ impl Instance {
         let boom = sim.boom();
         if !self.model.has_inputs {
             // RotorLoad: a load source, with no boom of its own to report.
-            let rotor = &boom.config.rotor;
-            let message = format!(
-                "initialized at t = {} s: rotor at {} Hz, {} blades, load scale q_inf S_F alpha1 = {:.2} N",
-                self.start_time,
-                rotor.frequency,
-                rotor.blades,
-                rotor.force_scale()
-            );
+            let message = readout::rotor_summary(&boom.config.rotor, self.start_time);
             self.log(Status::Ok, &message);
             return Ok(());
         }
-        let f: Vec<String> = boom.frequencies().iter().map(|f| format!("{f:.3}")).collect();
-        let sec = &boom.section;
-        let modes = if boom.config.structure.is_uniform_clamped() { "closed-form" } else { "numerical" };
-        let message = format!(
-            "initialized at t = {} s: D = {:.4} m, m_L = {:.3} kg/m, EI = {:.4e} N.m2, m_total = {:.2} kg, \
-             {modes} modes at [{}] Hz",
-            self.start_time,
-            sec.diameter,
-            sec.mass_per_length,
-            sec.rigidity,
-            boom.rigid[0],
-            f.join(", ")
-        );
-        let warnings: Vec<String> = boom
-            .near_rotor_orders()
-            .iter()
-            .map(|near| {
-                format!(
-                    "frequency placement: mode {} at {:.3} Hz is within {:.0} % of the {}/rev rotor order \
-                     ({:.3} Hz): margin {:+.1} %",
-                    near.mode,
-                    near.frequency,
-                    100.0 * crate::physics::boom::PLACEMENT_MARGIN,
-                    near.order,
-                    near.order_frequency,
-                    100.0 * near.margin
-                )
-            })
-            .collect();
-        self.log(Status::Ok, &message);
+        let (summary, warnings) = (readout::summary(boom, self.start_time), readout::placement_warnings(boom));
+        self.log(Status::Ok, &summary);
         for w in &warnings {
             self.log(Status::Warning, w);
         }
@@ -233,8 +201,8 @@ impl Instance {
     /// Back to the freshly instantiated state with start values.
     pub fn reset(&mut self) {
         self.values = self.model.table().iter().map(|v| if v.start.is_some() { v.start } else { None }).collect();
-        self.loads = Loads::default();
-        self.rates = Loads::default();
+        self.loads = [Loads::default(); 3];
+        self.rates = [Loads::default(); 3];
         self.start_time = 0.0;
         self.sim = None;
         self.phase = Phase::Instantiated;
@@ -244,7 +212,9 @@ impl Instance {
     fn simulation(&mut self) -> Outcome<&mut Simulation> {
         if self.sim.is_none() {
             let mut sim = build(self.model, &self.values, self.start_time, &self.loads)?;
-            sim.set_load_rates(&self.rates);
+            for plane in Plane::ALL {
+                sim.family_mut(plane).set_load_rates(&self.rates[plane as usize]);
+            }
             self.sim = Some(sim);
         }
         Ok(self.sim.as_mut().expect("just built"))
@@ -268,8 +238,8 @@ impl Instance {
         for (i, vr) in vrs.iter().enumerate() {
             let var = self.variable(*vr, kind)?;
             let value = match (var.role, &self.sim) {
-                (Role::Output(o), Some(sim)) => Value::Real(output(sim, o)),
-                (Role::Calculated(d), Some(sim)) => Value::Real(derived(sim.boom(), d)),
+                (Role::Output(o), Some(sim)) => Value::Real(readout::output(sim, o)),
+                (Role::Calculated(d), Some(sim)) => Value::Real(readout::derived(sim.boom(), d)),
                 _ => self.values[var.vr as usize].expect("parameters and inputs hold values"),
             };
             if let Value::Real(x) = value {
@@ -299,11 +269,14 @@ impl Instance {
             retune |= self.check_settable(var, *value)?;
         }
         let before = retune.then(|| (vrs.iter().map(|vr| self.values[*vr as usize]).collect::<Vec<_>>(), self.loads));
-        let mut changed = Change::None;
+        let mut changed = [Change::None; 3];
         for (vr, value) in vrs.iter().zip(values) {
             self.values[*vr as usize] = Some(*value);
             match self.model.by_vr(*vr).expect("checked").role {
-                Role::Input(input) => changed = changed.max(set_load(&mut self.loads, input, value.as_f64())),
+                Role::Input(input) => {
+                    let plane = input.plane as usize;
+                    changed[plane] = changed[plane].max(set_load(&mut self.loads[plane], input.load, value.as_f64()))
+                }
                 _ if self.phase != Phase::StepComplete => self.sim = None,
                 _ => {}
             }
@@ -315,7 +288,9 @@ impl Instance {
                 return Err(refusal);
             }
         }
-        self.hold_loads(changed);
+        for plane in Plane::ALL {
+            self.hold_loads(plane, changed[plane as usize]);
+        }
         Ok(())
     }
 
@@ -327,22 +302,21 @@ impl Instance {
             return false;
         }
         self.values[vr as usize] = Some(Value::Real(x));
-        let change = set_load(&mut self.loads, input, x);
-        self.hold_loads(change);
+        let change = set_load(&mut self.loads[input.plane as usize], input.load, x);
+        self.hold_loads(input.plane, change);
         true
     }
 
-    /// Hands the held loads to the boom, projecting only what changed.
-    fn hold_loads(&mut self, change: Change) {
+    /// Hands a family's held loads to the boom, projecting only what changed.
+    fn hold_loads(&mut self, plane: Plane, change: Change) {
         if let Some(sim) = self.sim.as_mut() {
+            let loads = &self.loads[plane as usize];
+            let family = sim.family_mut(plane);
             match change {
                 Change::None => {}
-                Change::Point => sim.set_point_loads(self.loads.total, self.loads.tip),
-                Change::RootMotion => {
-                    let loads = &self.loads;
-                    sim.set_point_loads_and_root_motion(loads.total, loads.tip, loads.root_motion)
-                }
-                Change::Strip => sim.set_loads(&self.loads),
+                Change::Point => family.set_point_loads(loads.total, loads.tip),
+                Change::RootMotion => family.set_point_loads_and_root_motion(loads.total, loads.tip, loads.root_motion),
+                Change::Strip => family.set_loads(loads),
             }
         }
     }
@@ -397,12 +371,14 @@ impl Instance {
         }
         for (vr, rate) in vrs.iter().zip(rates) {
             if let Some(Role::Input(input)) = self.model.by_vr(*vr).map(|v| v.role) {
-                set_load(&mut self.rates, input, *rate);
+                set_load(&mut self.rates[input.plane as usize], input.load, *rate);
             }
         }
         // Held until the boom is built (with the rates) if it is not yet.
         if let Some(sim) = self.sim.as_mut() {
-            sim.set_load_rates(&self.rates);
+            for plane in Plane::ALL {
+                sim.family_mut(plane).set_load_rates(&self.rates[plane as usize]);
+            }
         }
         Ok(())
     }
@@ -427,9 +403,12 @@ impl Instance {
         }
         if sim.is_ramping() {
             // The rates were for this step: inputs now hold their end values.
-            self.loads = sim.state().loads;
-            self.rates = Loads::default();
-            sim.set_load_rates(&self.rates);
+            for plane in Plane::ALL {
+                let family = sim.family_mut(plane);
+                self.loads[plane as usize] = family.state().loads;
+                family.set_load_rates(&Loads::default());
+            }
+            self.rates = [Loads::default(); 3];
             self.store_loads();
         }
         Ok(())
@@ -439,7 +418,7 @@ impl Instance {
     fn store_loads(&mut self) {
         for var in self.model.table() {
             if let Role::Input(input) = var.role {
-                self.values[var.vr as usize] = Some(Value::Real(load_of(&self.loads, input)));
+                self.values[var.vr as usize] = Some(Value::Real(input.load.of(&self.loads[input.plane as usize])));
             }
         }
     }
@@ -452,12 +431,12 @@ impl Instance {
         seed: &[f64],
         out: &mut [f64],
     ) -> Outcome {
-        let mut delta = Loads::default();
+        let mut delta = [Loads::default(); 3];
         for (vr, s) in knowns.iter().zip(seed) {
             match self.variable(*vr, Kind::Real)?.role {
                 Role::Input(input) => {
-                    let now = load_of(&delta, input);
-                    set_load(&mut delta, input, now + s);
+                    let loads = &mut delta[input.plane as usize];
+                    input.load.set(loads, input.load.of(loads) + s);
                 }
                 _ => {
                     return refuse(format!(
@@ -467,19 +446,12 @@ impl Instance {
                 }
             }
         }
-        let sim = self.simulation()?;
-        let (tip, root) = sim.feedthrough(&delta);
-        let gauges = sim.gauge_feedthrough(&delta);
-        let strains: Vec<f64> = gauges.iter().zip(&sim.boom().gauges).map(|(m, g)| m * g.strain_per_moment).collect();
+        self.simulation()?;
+        let sim = self.sim.as_ref().expect("built by simulation()");
+        let jumps = readout::Jumps::of(sim, &delta);
         for (vr, slot) in unknowns.iter().zip(out.iter_mut()) {
             *slot = match self.variable(*vr, Kind::Real)?.role {
-                Role::Output(Output::TipAcceleration) => tip,
-                Role::Output(Output::RootMoment) => root.moment,
-                Role::Output(Output::RootShear) => root.shear,
-                Role::Output(Output::RootStrain) => root.strain,
-                Role::Output(Output::GaugeMoment(k)) => gauges[k],
-                Role::Output(Output::GaugeStrain(k)) => strains[k],
-                Role::Output(_) => 0.0,
+                Role::Output(o) => jumps.of_output(o),
                 _ => return refuse(format!("{} is not an output", self.model.by_vr(*vr).expect("unknown").name)),
             };
         }
@@ -553,64 +525,41 @@ fn config(model: &Model, values: &[Option<Value>]) -> Outcome<BoomConfig> {
 }
 
 /// A boom at rest at `start` under `loads`, from the parameter values.
-fn build(model: &Model, values: &[Option<Value>], start: f64, loads: &Loads) -> Outcome<Simulation> {
+fn build(model: &Model, values: &[Option<Value>], start: f64, loads: &[Loads; 3]) -> Outcome<Simulation> {
     let mut sim = Simulation::new(config(model, values)?).map_err(param_refusal)?;
     // Finite parameters can still overflow the beam data (say L = 1e308).
-    let sec = &sim.boom().section;
+    let boom = sim.boom();
+    let sec = &boom.section;
     let beam = [("D", sec.diameter), ("m_L", sec.mass_per_length), ("EI", sec.rigidity), ("t0", sec.t0)];
-    let frequencies = sim.boom().frequencies().into_iter().enumerate().map(|(n, f)| (n + 1, f));
-    for (name, x) in
-        beam.into_iter().map(|(n, x)| (n.to_string(), x)).chain(frequencies.map(|(n, f)| (format!("f[{n}]"), f)))
-    {
+    let beam = beam.into_iter().map(|(n, x)| (n.to_string(), x)).chain([("GJ".into(), sec.torsion_rigidity)]);
+    let frequencies = [("f", &boom.vertical), ("f_lat", &boom.lateral), ("f_tor", &boom.torsion)].into_iter().flat_map(
+        |(name, b)| b.frequencies().into_iter().enumerate().map(move |(n, f)| (format!("{name}[{}]", n + 1), f)),
+    );
+    for (name, x) in beam.chain(frequencies) {
         if !(x.is_finite() && x > 0.0) {
-            return refuse(format!("the parameters give {name} = {x}: out of range (check L, D1, D2, delta, delta_s, L_s, E, rho_b, m_c, gamma)"));
+            return refuse(format!(
+                "the parameters give {name} = {x}: out of range (check L, D1, D2, delta, delta_s, L_s, E, G, rho_b, m_c, gamma)"
+            ));
         }
     }
     sim.set_time(start);
-    sim.set_loads(loads);
+    for plane in Plane::ALL {
+        sim.family_mut(plane).set_loads(&loads[plane as usize]);
+    }
     Ok(sim)
-}
-
-/// The value of an output now.
-fn output(sim: &Simulation, output: Output) -> f64 {
-    match output {
-        Output::TipDeflection => sim.tip_deflection(),
-        Output::TipVelocity => sim.tip_velocity(),
-        Output::TipAcceleration => sim.tip_acceleration(),
-        Output::RootMoment => sim.root_loads().moment,
-        Output::RootShear => sim.root_loads().shear,
-        Output::RootStrain => sim.root_loads().strain,
-        Output::RelativeDeflection => sim.tip_deflection() / sim.boom().section.length,
-        Output::Modal(n) => sim.state().q.get(n).copied().unwrap_or(0.0),
-        Output::StripDeflection(i) => sim.strip_deflection(i),
-        Output::GaugeMoment(k) => sim.gauge_moment(k),
-        Output::GaugeStrain(k) => sim.gauge_strain(k),
-        Output::RotorTotal => sim.boom().config.rotor.on_strips(sim.boom().section.length, sim.time()).0,
-        Output::RotorStrip(i) => sim.boom().config.rotor.on_strips(sim.boom().section.length, sim.time()).1[i],
-    }
-}
-
-/// The value of a calculated parameter.
-fn derived(boom: &crate::physics::boom::Boom, derived: Derived) -> f64 {
-    let sec = &boom.section;
-    match derived {
-        Derived::Diameter => sec.diameter,
-        Derived::MassPerLength => sec.mass_per_length,
-        Derived::Inertia => sec.inertia,
-        Derived::Rigidity => sec.rigidity,
-        Derived::TimeScale => sec.t0,
-        Derived::BladeFrequency => boom.n_omega_bar(),
-        Derived::Frequency(n) => boom.spectrum[n],
-        Derived::TotalMass => boom.rigid[0],
-    }
 }
 
 /// Whether the modal state (and the loads, if ramped) stayed finite. Held
 /// loads need no check: inputs are checked when set.
 fn finite_state(sim: &Simulation) -> bool {
-    let state = sim.state();
-    let loads = || state.loads.strips.iter().chain([&state.loads.total, &state.loads.tip]);
-    state.q.iter().chain(&state.q_dot).all(|x| x.is_finite()) && (!sim.is_ramping() || loads().all(|x| x.is_finite()))
+    Plane::ALL.iter().all(|&p| {
+        let family = sim.family(p);
+        let state = family.state();
+        let l = &state.loads;
+        let loads = || l.strips.iter().chain([&l.total, &l.tip]).chain(&l.root_motion);
+        state.q.iter().chain(&state.q_dot).all(|x| x.is_finite())
+            && (!family.is_ramping() || loads().all(|x| x.is_finite()))
+    })
 }
 
 /// What a change of inputs asks the boom to project again, least first;
@@ -623,29 +572,13 @@ enum Change {
     Strip,
 }
 
-/// Sets one load input and says which kind it was.
-fn set_load(loads: &mut Loads, input: Input, value: f64) -> Change {
-    match input {
-        Input::Total => loads.total = value,
-        Input::Tip => loads.tip = value,
-        Input::RootAcceleration => loads.root_motion[0] = value,
-        Input::RootAngular => loads.root_motion[1] = value,
-        Input::Strip(i) => loads.strips[i] = value,
-    }
-    match input {
-        Input::Total | Input::Tip => Change::Point,
-        Input::RootAcceleration | Input::RootAngular => Change::RootMotion,
-        Input::Strip(_) => Change::Strip,
-    }
-}
-
-fn load_of(loads: &Loads, input: Input) -> f64 {
-    match input {
-        Input::Total => loads.total,
-        Input::Tip => loads.tip,
-        Input::Strip(i) => loads.strips[i],
-        Input::RootAcceleration => loads.root_motion[0],
-        Input::RootAngular => loads.root_motion[1],
+/// Sets one load of a family and says which kind it was.
+fn set_load(loads: &mut Loads, load: Load, value: f64) -> Change {
+    load.set(loads, value);
+    match load {
+        Load::Total | Load::Tip => Change::Point,
+        Load::RootAcceleration | Load::RootAngular => Change::RootMotion,
+        Load::Strip(_) => Change::Strip,
     }
 }
 

@@ -5,6 +5,7 @@ pub mod abi;
 pub mod calls;
 pub mod instance;
 pub mod model;
+pub mod readout;
 pub mod snapshot;
 pub mod variables;
 pub mod xml;

@@ -7,11 +7,11 @@ use super::model::Model;
 use super::variables::Value;
 use crate::physics::boom::MAX_MODES;
 use crate::physics::load::{Loads, STRIPS};
-use crate::physics::simulation::BoomState;
+use crate::physics::simulation::{BoomState, FamilyState};
 use sha2::{Digest, Sha256};
 
 const MAGIC: &[u8; 8] = b"TAILBOOM";
-const VERSION: u32 = 3;
+const VERSION: u32 = 4;
 const HEADER: usize = 8 + 4 + 8 + 8 + 8;
 
 /// Everything an instance needs to continue from a point.
@@ -22,8 +22,9 @@ pub struct Snapshot {
     pub phase: Phase,
     pub start_time: f64,
     pub values: Vec<Option<Value>>,
-    pub loads: Loads,
-    pub rates: Loads,
+    /// Held loads and rates per family (vertical, lateral, torsion).
+    pub loads: [Loads; 3],
+    pub rates: [Loads; 3],
     pub boom: Option<BoomState>,
 }
 
@@ -50,16 +51,17 @@ impl Snapshot {
             p.push(tag);
             p.extend(bits.to_le_bytes());
         }
-        put_loads(&mut p, &self.loads);
-        put_loads(&mut p, &self.rates);
+        self.loads.iter().chain(&self.rates).for_each(|l| put_loads(&mut p, l));
         p.push(u8::from(self.boom.is_some()));
         if let Some(b) = &self.boom {
             put(&mut p, b.time);
             put(&mut p, b.time_carry);
-            p.extend((b.q.len() as u32).to_le_bytes());
-            b.q.iter().chain(&b.q_dot).for_each(|x| put(&mut p, *x));
-            put_loads(&mut p, &b.loads);
-            put_loads(&mut p, &b.rates);
+            for f in [&b.vertical, &b.lateral, &b.torsion] {
+                p.extend((f.q.len() as u32).to_le_bytes());
+                f.q.iter().chain(&f.q_dot).for_each(|x| put(&mut p, *x));
+                put_loads(&mut p, &f.loads);
+                put_loads(&mut p, &f.rates);
+            }
         }
         let mut out = Vec::with_capacity(HEADER + p.len());
         out.extend(MAGIC);
@@ -119,8 +121,8 @@ fn read_payload(r: &mut Reader, model: &Model) -> Result<Snapshot, String> {
         }
         values.push(value);
     }
-    let loads = r.loads()?;
-    let rates = r.loads()?;
+    let loads = [r.loads()?, r.loads()?, r.loads()?];
+    let rates = [r.loads()?, r.loads()?, r.loads()?];
     let boom = match r.u8()? {
         0 => None,
         1 => Some(r.boom_state()?),
@@ -190,12 +192,17 @@ impl<'a> Reader<'a> {
     fn boom_state(&mut self) -> Result<BoomState, String> {
         let time = self.finite()?;
         let time_carry = self.finite()?;
+        let (vertical, lateral, torsion) = (self.family()?, self.family()?, self.family()?);
+        Ok(BoomState { time, time_carry, vertical, lateral, torsion })
+    }
+
+    fn family(&mut self) -> Result<FamilyState, String> {
         let n = self.u32()? as usize;
         if !(1..=MAX_MODES).contains(&n) {
             return Err(format!("FMU state has {n} modes"));
         }
         let q = (0..n).map(|_| self.finite()).collect::<Result<Vec<_>, _>>()?;
         let q_dot = (0..n).map(|_| self.finite()).collect::<Result<Vec<_>, _>>()?;
-        Ok(BoomState { time, time_carry, q, q_dot, loads: self.loads()?, rates: self.loads()? })
+        Ok(FamilyState { q, q_dot, loads: self.loads()?, rates: self.loads()? })
     }
 }

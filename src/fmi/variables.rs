@@ -3,11 +3,12 @@
 //! generated modelDescription.xml all come from here.
 
 use super::model::TAIL_BOOM;
-use crate::physics::boom::{BoomConfig, MAX_MODES};
-use crate::physics::structure::{GAUGES, MASSES};
 use crate::error::ParamError;
+use crate::physics::boom::{BoomConfig, MAX_MODES};
+use crate::physics::load::Loads;
 use crate::physics::load::{LoadShape, STRIPS};
 use crate::physics::modes::Roots;
+use crate::physics::structure::{Plane, GAUGES, MASSES};
 
 /// FMI base type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -44,49 +45,104 @@ impl Value {
     }
 }
 
-/// The external load inputs.
+/// Which load of a family an input sets.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Input {
+pub enum Load {
+    /// `F_z`, `F_y`: a total force spread by `loadShape`.
     Total,
+    /// `q_z[i]`, `q_y[i]`, `t_x[i]`: per length on strip i.
     Strip(usize),
+    /// `F_tip_z`, `F_tip_y`, `T_tip`.
     Tip,
-    /// The root's vertical acceleration a_z and angular acceleration α.
+    /// The root's acceleration: `root.a_z`, `root.a_y`, `root.alpha_x`.
     RootAcceleration,
+    /// The root's angular acceleration in a bending plane: `root.alpha`, `root.alpha_lat`.
     RootAngular,
+}
+
+impl Load {
+    pub fn of(self, loads: &Loads) -> f64 {
+        match self {
+            Load::Total => loads.total,
+            Load::Tip => loads.tip,
+            Load::Strip(i) => loads.strips[i],
+            Load::RootAcceleration => loads.root_motion[0],
+            Load::RootAngular => loads.root_motion[1],
+        }
+    }
+
+    pub fn set(self, loads: &mut Loads, value: f64) {
+        match self {
+            Load::Total => loads.total = value,
+            Load::Tip => loads.tip = value,
+            Load::Strip(i) => loads.strips[i] = value,
+            Load::RootAcceleration => loads.root_motion[0] = value,
+            Load::RootAngular => loads.root_motion[1] = value,
+        }
+    }
+}
+
+/// An external load input: a load of one family.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Input {
+    pub plane: Plane,
+    pub load: Load,
 }
 
 /// Quantities computed from the simulated boom (and its rotor load).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Output {
-    TipDeflection,
-    TipVelocity,
-    TipAcceleration,
-    RootMoment,
-    RootShear,
-    RootStrain,
+    /// Tip deflection, velocity, acceleration of a family (twist in torsion).
+    TipDeflection(Plane),
+    TipVelocity(Plane),
+    TipAcceleration(Plane),
+    /// Root loads of a family: in torsion the shear is the torque.
+    RootMoment(Plane),
+    RootShear(Plane),
+    RootStrain(Plane),
+    /// Bredt shear stress at the root, T/(2Aδ).
+    RootShearStress,
+    /// √(ε_z² + ε_lat²) at the root and at gauge k.
+    RootStrainMax,
+    GaugeStrainMax(usize),
     RelativeDeflection,
     Modal(usize),
-    StripDeflection(usize),
+    StripDeflection(Plane, usize),
     /// Bending moment and strain at gauge k.
-    GaugeMoment(usize),
-    GaugeStrain(usize),
+    GaugeMoment(Plane, usize),
+    GaugeStrain(Plane, usize),
     /// RotorLoad: the total rotor load and its per-strip average.
     RotorTotal,
     RotorStrip(usize),
 }
 
 impl Output {
+    /// The families whose inputs feed through to the output within a step.
+    pub fn feedthrough(self) -> &'static [Plane] {
+        const BENDING: &[Plane] = &[Plane::Vertical, Plane::Lateral];
+        let one = |p: Plane| -> &'static [Plane] {
+            match p {
+                Plane::Vertical => &[Plane::Vertical],
+                Plane::Lateral => &[Plane::Lateral],
+                Plane::Torsion => &[Plane::Torsion],
+            }
+        };
+        match self {
+            Output::TipAcceleration(p)
+            | Output::RootMoment(p)
+            | Output::RootShear(p)
+            | Output::RootStrain(p)
+            | Output::GaugeMoment(p, _)
+            | Output::GaugeStrain(p, _) => one(p),
+            Output::RootShearStress => &[Plane::Torsion],
+            Output::RootStrainMax | Output::GaugeStrainMax(_) => BENDING,
+            _ => &[],
+        }
+    }
+
     /// Whether the output feeds through from the inputs within a step.
     pub fn has_feedthrough(self) -> bool {
-        matches!(
-            self,
-            Output::TipAcceleration
-                | Output::RootMoment
-                | Output::RootShear
-                | Output::RootStrain
-                | Output::GaugeMoment(_)
-                | Output::GaugeStrain(_)
-        )
+        !self.feedthrough().is_empty()
     }
 }
 
@@ -97,9 +153,11 @@ pub enum Derived {
     MassPerLength,
     Inertia,
     Rigidity,
+    TorsionRigidity,
     TimeScale,
     BladeFrequency,
-    Frequency(usize),
+    /// Natural frequency n of a family.
+    Frequency(Plane, usize),
     TotalMass,
 }
 
@@ -129,10 +187,11 @@ pub enum Depends {
     Rigidity,
     TimeScale,
     BladeFrequency,
-    Frequencies,
+    TorsionRigidity,
+    Frequencies(Plane),
     TotalMass,
-    /// Outputs with feedthrough at the start: every input and load parameter.
-    Loads,
+    /// Outputs with feedthrough from the inputs of these families.
+    Loads(&'static [Plane]),
     /// RotorLoad's outputs: its own parameters.
     RotorLoad,
 }
@@ -269,7 +328,8 @@ impl Builder {
         out: Output,
         doc: impl Into<String>,
     ) {
-        let depends = if out.has_feedthrough() { Depends::Loads } else { Depends::Nothing };
+        let planes = out.feedthrough();
+        let depends = if planes.is_empty() { Depends::Nothing } else { Depends::Loads(planes) };
         let v = self.push(name, Kind::Real, Role::Output(out), doc);
         v.unit = Some(unit);
         v.display_unit = display;
@@ -327,6 +387,7 @@ pub(super) fn tail_boom() -> Vec<Variable> {
     outputs(&mut b);
     calculated(&mut b);
     real_boom(&mut b);
+    three_axes(&mut b);
     b.0
 }
 
@@ -497,46 +558,55 @@ fn inputs(b: &mut Builder) {
     let v = b.push(
         "F_z",
         Kind::Real,
-        Role::Input(Input::Total),
+        Role::Input(Input { plane: Plane::Vertical, load: Load::Total }),
         "Total vertical load on the boom (up positive), spread by loadShape",
     );
     v.unit = Some("N");
     v.start = Some(Value::Real(0.0));
     for i in 0..STRIPS {
         let doc = format!("Vertical load per length on strip {} of 20, x in [{}L/20, {}L/20]", i + 1, i, i + 1);
-        let v = b.push(format!("q_z[{}]", i + 1), Kind::Real, Role::Input(Input::Strip(i)), doc);
+        let v = b.push(
+            format!("q_z[{}]", i + 1),
+            Kind::Real,
+            Role::Input(Input { plane: Plane::Vertical, load: Load::Strip(i) }),
+            doc,
+        );
         v.unit = Some("N/m");
         v.start = Some(Value::Real(0.0));
     }
-    let v =
-        b.push("F_tip_z", Kind::Real, Role::Input(Input::Tip), "Vertical point force at the boom tip (up positive)");
+    let v = b.push(
+        "F_tip_z",
+        Kind::Real,
+        Role::Input(Input { plane: Plane::Vertical, load: Load::Tip }),
+        "Vertical point force at the boom tip (up positive)",
+    );
     v.unit = Some("N");
     v.start = Some(Value::Real(0.0));
 }
 
 fn outputs(b: &mut Builder) {
-    b.output("tip.w", "m", Some("mm"), Output::TipDeflection, "Tip deflection w(L), up positive");
-    b.output("tip.w_dot", "m/s", Some("mm/s"), Output::TipVelocity, "Tip velocity");
-    b.output("tip.w_ddot", "m/s2", None, Output::TipAcceleration, "Tip acceleration");
+    b.output("tip.w", "m", Some("mm"), Output::TipDeflection(Plane::Vertical), "Tip deflection w(L), up positive");
+    b.output("tip.w_dot", "m/s", Some("mm/s"), Output::TipVelocity(Plane::Vertical), "Tip velocity");
+    b.output("tip.w_ddot", "m/s2", None, Output::TipAcceleration(Plane::Vertical), "Tip acceleration");
     b.output(
         "root.M",
         "N.m",
         None,
-        Output::RootMoment,
+        Output::RootMoment(Plane::Vertical),
         "Root bending moment by force summation (EI w''(0), positive for an upward load)",
     );
     b.output(
         "root.Q",
         "N",
         None,
-        Output::RootShear,
+        Output::RootShear(Plane::Vertical),
         "Root shear force by force summation (positive for an upward load)",
     );
     b.output(
         "root.strain",
         "m/m",
         Some("µε"),
-        Output::RootStrain,
+        Output::RootStrain(Plane::Vertical),
         "Root bending strain (D/2) M/EI of the bottom fibre, tension positive",
     );
     b.output(
@@ -557,12 +627,18 @@ fn outputs(b: &mut Builder) {
     }
     for i in 0..STRIPS {
         let doc = format!("Deflection at the centre of strip {} of 20, x = {}L/40", i + 1, 2 * i + 1);
-        b.output(format!("w[{}]", i + 1), "m", Some("mm"), Output::StripDeflection(i), doc);
+        b.output(format!("w[{}]", i + 1), "m", Some("mm"), Output::StripDeflection(Plane::Vertical, i), doc);
     }
 }
 
 fn calculated(b: &mut Builder) {
-    b.calculated("D", Some("m"), Derived::Diameter, Depends::Diameter, "Boom diameter: the equivalent uniform one, or the root's when tapered");
+    b.calculated(
+        "D",
+        Some("m"),
+        Derived::Diameter,
+        Depends::Diameter,
+        "Boom diameter: the equivalent uniform one, or the root's when tapered",
+    );
     b.calculated(
         "m_L",
         Some("kg/m"),
@@ -570,8 +646,20 @@ fn calculated(b: &mut Builder) {
         Depends::Mass,
         "Mass per unit length (of the root section when tapered)",
     );
-    b.calculated("I", Some("m4"), Derived::Inertia, Depends::Inertia, "Area moment of inertia, skin and stringers (of the root section when tapered)");
-    b.calculated("EI", Some("N.m2"), Derived::Rigidity, Depends::Rigidity, "Flexural rigidity (of the root section when tapered)");
+    b.calculated(
+        "I",
+        Some("m4"),
+        Derived::Inertia,
+        Depends::Inertia,
+        "Area moment of inertia, skin and stringers (of the root section when tapered)",
+    );
+    b.calculated(
+        "EI",
+        Some("N.m2"),
+        Derived::Rigidity,
+        Depends::Rigidity,
+        "Flexural rigidity (of the root section when tapered)",
+    );
     b.calculated("t0", Some("s"), Derived::TimeScale, Depends::TimeScale, "Reference time L^2/sqrt(EI/m_L)");
     b.calculated(
         "NomegaBar",
@@ -584,9 +672,9 @@ fn calculated(b: &mut Builder) {
         b.calculated(
             format!("f[{}]", n + 1),
             Some("Hz"),
-            Derived::Frequency(n),
-            Depends::Frequencies,
-            format!("Natural frequency of bending mode {} (closed form, or numerical for a tapered, loaded or flexibly held boom)", n + 1),
+            Derived::Frequency(Plane::Vertical, n),
+            Depends::Frequencies(Plane::Vertical),
+            format!("Natural frequency of vertical bending mode {} (closed form, or numerical for a tapered, loaded or flexibly held boom)", n + 1),
         );
     }
 }
@@ -595,50 +683,111 @@ impl Depends {
     /// Names of the knowns this initial unknown depends on.
     pub fn names(self) -> Vec<&'static str> {
         const DIAMETER: &[&str] = &["D1", "D2", "gamma", "taper"];
-        const STRUCTURE: &[&str] = &[
-            "mass[1].m", "mass[1].x", "mass[1].J", "mass[2].m", "mass[2].x", "mass[2].J",
-            "mass[3].m", "mass[3].x", "mass[3].J", "mass[4].m", "mass[4].x", "mass[4].J",
-            "root.compliance",
-        ];
-        const GAUGE_STATIONS: &[&str] = &["gauge[1].x", "gauge[2].x", "gauge[3].x", "gauge[4].x"];
         const SECTION: &[&str] = &["delta", "delta_s", "L_s", "N_s", "paperSection"];
         const MASS: &[&str] = &["rho_b", "m_c"];
         const ROTOR: &[&str] = &["rotor.f", "rotor.N"];
-        const LOADS: &[&str] = &[
-            "paperRoots",
-            "nModes",
-            "loadShape",
-            "q_inf",
-            "S_F",
-            "rotor.enabled",
-            "rotor.alpha1",
-            "rotor.alpha2",
-            "rotor.alpha3",
-            "rotor.phase",
-        ];
-        let groups: &[&[&str]] = match self {
-            Depends::Nothing => &[],
-            Depends::Diameter => &[DIAMETER],
-            Depends::Inertia => &[DIAMETER, SECTION],
-            Depends::Mass => &[DIAMETER, SECTION, MASS],
-            Depends::Rigidity => &[DIAMETER, SECTION, &["E"]],
-            Depends::TimeScale => &[&["L"], DIAMETER, SECTION, MASS, &["E"]],
-            Depends::BladeFrequency => &[&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR],
-            Depends::Frequencies => &[&["L"], DIAMETER, SECTION, MASS, &["E"], &["paperRoots"], STRUCTURE],
-            Depends::TotalMass => &[&["L"], DIAMETER, SECTION, MASS, STRUCTURE],
-            Depends::Loads => &[&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR, LOADS, STRUCTURE, GAUGE_STATIONS],
-            Depends::RotorLoad => &[
+        const BEAM: &[&str] = &["L", "E", "paperRoots", "nModes", "loadShape"];
+        const ROTOR_LOAD: &[&str] =
+            &["q_inf", "S_F", "rotor.enabled", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3", "rotor.phase"];
+        const GAUGE_STATIONS: &[&str] = &["gauge[1].x", "gauge[2].x", "gauge[3].x", "gauge[4].x"];
+        let groups: Vec<&[&str]> = match self {
+            Depends::Nothing => vec![],
+            Depends::Diameter => vec![DIAMETER],
+            Depends::Inertia => vec![DIAMETER, SECTION],
+            Depends::Mass => vec![DIAMETER, SECTION, MASS],
+            Depends::Rigidity => vec![DIAMETER, SECTION, &["E"]],
+            Depends::TorsionRigidity => vec![DIAMETER, &["delta", "G"]],
+            Depends::TimeScale => vec![&["L"], DIAMETER, SECTION, MASS, &["E"]],
+            Depends::BladeFrequency => vec![&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR],
+            Depends::Frequencies(plane) => vec![&["L"], DIAMETER, SECTION, MASS, family(plane)],
+            Depends::TotalMass => vec![DIAMETER, SECTION, MASS, &TOTAL_MASS[..]],
+            Depends::Loads(planes) => {
+                let mut g = vec![DIAMETER, SECTION, MASS, BEAM];
+                g.extend(planes.iter().map(|&p| family(p)));
+                if planes.contains(&Plane::Vertical) {
+                    g.extend([ROTOR, ROTOR_LOAD]);
+                }
+                if planes.iter().any(|&p| p != Plane::Torsion) {
+                    g.push(GAUGE_STATIONS);
+                }
+                g
+            }
+            Depends::RotorLoad => vec![
                 &["L", "q_inf", "S_F", "rotor.f", "rotor.N", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3"],
                 &["rotor.phase"],
             ],
         };
         let mut names: Vec<&str> = groups.iter().flat_map(|g| g.iter().copied()).collect();
-        if self == Depends::Loads {
-            names.extend(table().iter().filter(|v| matches!(v.role, Role::Input(_))).map(|v| v.name.as_str()));
+        names.sort_unstable();
+        names.dedup();
+        if let Depends::Loads(planes) = self {
+            let fed = |v: &&Variable| matches!(v.role, Role::Input(i) if planes.contains(&i.plane));
+            names.extend(table().iter().filter(fed).map(|v| v.name.as_str()));
         }
         names
     }
 }
+
+/// The parameters that make a family's modes, beyond the section.
+fn family(plane: Plane) -> &'static [&'static str] {
+    const VERTICAL: &[&str] = &[
+        "E",
+        "paperRoots",
+        "nModes",
+        "mass[1].m",
+        "mass[1].x",
+        "mass[1].J",
+        "mass[2].m",
+        "mass[2].x",
+        "mass[2].J",
+        "mass[3].m",
+        "mass[3].x",
+        "mass[3].J",
+        "mass[4].m",
+        "mass[4].x",
+        "mass[4].J",
+        "root.compliance",
+    ];
+    const LATERAL: &[&str] = &[
+        "E",
+        "paperRoots",
+        "nModes",
+        "mass[1].m",
+        "mass[1].x",
+        "mass[1].J",
+        "mass[2].m",
+        "mass[2].x",
+        "mass[2].J",
+        "mass[3].m",
+        "mass[3].x",
+        "mass[3].J",
+        "mass[4].m",
+        "mass[4].x",
+        "mass[4].J",
+        "root.complianceLat",
+    ];
+    const TORSION: &[&str] = &[
+        "G",
+        "nModesTorsion",
+        "mass[1].x",
+        "mass[1].Jx",
+        "mass[2].x",
+        "mass[2].Jx",
+        "mass[3].x",
+        "mass[3].Jx",
+        "mass[4].x",
+        "mass[4].Jx",
+        "root.complianceTorsion",
+    ];
+    match plane {
+        Plane::Vertical => VERTICAL,
+        Plane::Lateral => LATERAL,
+        Plane::Torsion => TORSION,
+    }
+}
+
+/// What m_total depends on beyond the section.
+const TOTAL_MASS: [&str; 5] = ["L", "mass[1].m", "mass[2].m", "mass[3].m", "mass[4].m"];
 
 /// The real boom: taper, concentrated masses, root flexibility, the
 /// fuselage's motion at the root, and strain gauges. Appended to the table so
@@ -693,9 +842,9 @@ fn real_boom(b: &mut Builder) {
     for k in 0..GAUGES {
         let n = k + 1;
         let doc = format!("Bending moment at gauge {n} by force summation over the boom outboard of it");
-        b.output(format!("gauge[{n}].M"), "N.m", None, Output::GaugeMoment(k), doc);
+        b.output(format!("gauge[{n}].M"), "N.m", None, Output::GaugeMoment(Plane::Vertical, k), doc);
         let doc = format!("Bottom-fibre bending strain at gauge {n}, (D(x)/2) M/EI(x), tension positive");
-        b.output(format!("gauge[{n}].strain"), "m/m", Some("µε"), Output::GaugeStrain(k), doc);
+        b.output(format!("gauge[{n}].strain"), "m/m", Some("µε"), Output::GaugeStrain(Plane::Vertical, k), doc);
     }
     b.calculated(
         "m_total",
@@ -710,7 +859,7 @@ fn root_motion_inputs(b: &mut Builder) {
     let v = b.push(
         "root.a_z",
         Kind::Real,
-        Role::Input(Input::RootAcceleration),
+        Role::Input(Input { plane: Plane::Vertical, load: Load::RootAcceleration }),
         "Vertical acceleration of the root attachment (the fuselage's motion), up positive",
     );
     v.unit = Some("m/s2");
@@ -718,7 +867,7 @@ fn root_motion_inputs(b: &mut Builder) {
     let v = b.push(
         "root.alpha",
         Kind::Real,
-        Role::Input(Input::RootAngular),
+        Role::Input(Input { plane: Plane::Vertical, load: Load::RootAngular }),
         "Angular (pitch) acceleration of the root attachment, positive raising the tip",
     );
     v.unit = Some("rad/s2");
@@ -752,3 +901,188 @@ const MASS_SETTERS: [[Apply; 3]; MASSES] = [
     [set_mass::<3>, set_station::<3>, set_rotary::<3>],
 ];
 const GAUGE_SETTERS: [Apply; GAUGES] = [set_gauge::<0>, set_gauge::<1>, set_gauge::<2>, set_gauge::<3>];
+
+/// Lateral bending and torsion: their parameters, loads, motion of the
+/// root, outputs and frequencies. Appended, like the real boom's.
+fn three_axes(b: &mut Builder) {
+    b.real_parameter(
+        "G",
+        Some("Pa"),
+        27e9,
+        |c, v| Ok(c.geometry.shear = real(v)),
+        "Shear modulus of the boom material",
+    )
+    .display("GPa");
+    b.parameter(
+        "nModesTorsion",
+        Value::Integer(4),
+        |c, v| Ok(c.torsion_modes = checked("nModesTorsion", v, 1..=MAX_MODES as i32)? as usize),
+        "Number of torsion modes kept (1...10)",
+    )
+    .range(1.0, MAX_MODES as f64);
+    for k in 0..MASSES {
+        let doc = format!("Polar inertia of mass {} about the boom axis (it resists the twist)", k + 1);
+        b.real_parameter(&format!("mass[{}].Jx", k + 1), Some("kg.m2"), 0.0, POLAR_SETTERS[k], &doc).min = Some(0.0);
+    }
+    b.real_parameter(
+        "root.complianceLat",
+        Some("rad/(N.m)"),
+        0.0,
+        |c, v| Ok(c.structure.root_compliance_lat = real(v)),
+        "Rotational flexibility of the root attachment in yaw, v'(0) = c M_lat(0); 0 = clamped",
+    )
+    .min = Some(0.0);
+    b.real_parameter(
+        "root.complianceTorsion",
+        Some("rad/(N.m)"),
+        0.0,
+        |c, v| Ok(c.structure.root_compliance_torsion = real(v)),
+        "Rotational flexibility of the root attachment in roll, phi(0) = c T(0); 0 = clamped",
+    )
+    .min = Some(0.0);
+    lateral_and_torsion_inputs(b);
+    lateral_outputs(b);
+    torsion_outputs(b);
+    b.output(
+        "root.strain_max",
+        "m/m",
+        Some("µε"),
+        Output::RootStrainMax,
+        "Peak bending strain round the root section, sqrt(strain^2 + strain_lat^2)",
+    );
+    for k in 0..GAUGES {
+        let doc = format!("Peak bending strain round the section at gauge {}", k + 1);
+        b.output(format!("gauge[{}].strain_max", k + 1), "m/m", Some("µε"), Output::GaugeStrainMax(k), doc);
+    }
+    b.calculated(
+        "GJ",
+        Some("N.m2"),
+        Derived::TorsionRigidity,
+        Depends::TorsionRigidity,
+        "Torsional rigidity G (pi/4) D^3 delta (Bredt; of the root section when tapered)",
+    );
+    for (plane, name, what) in [(Plane::Lateral, "f_lat", "lateral bending"), (Plane::Torsion, "f_tor", "torsion")] {
+        for n in 0..MAX_MODES {
+            let doc = format!("Natural frequency of {what} mode {}", n + 1);
+            b.calculated(
+                format!("{name}[{}]", n + 1),
+                Some("Hz"),
+                Derived::Frequency(plane, n),
+                Depends::Frequencies(plane),
+                doc,
+            );
+        }
+    }
+}
+
+fn input(
+    b: &mut Builder,
+    name: impl Into<String>,
+    unit: &'static str,
+    plane: Plane,
+    load: Load,
+    doc: impl Into<String>,
+) {
+    let v = b.push(name, Kind::Real, Role::Input(Input { plane, load }), doc);
+    v.unit = Some(unit);
+    v.start = Some(Value::Real(0.0));
+}
+
+fn lateral_and_torsion_inputs(b: &mut Builder) {
+    let lat = Plane::Lateral;
+    input(b, "F_y", "N", lat, Load::Total, "Total lateral load on the boom (+y), spread by loadShape");
+    for i in 0..STRIPS {
+        let doc = format!("Lateral load per length on strip {} of 20, x in [{}L/20, {}L/20]", i + 1, i, i + 1);
+        input(b, format!("q_y[{}]", i + 1), "N/m", lat, Load::Strip(i), doc);
+    }
+    input(b, "F_tip_y", "N", lat, Load::Tip, "Lateral point force at the tip (+y): the tail rotor's thrust");
+    input(b, "root.a_y", "m/s2", lat, Load::RootAcceleration, "Lateral acceleration of the root attachment (+y)");
+    input(
+        b,
+        "root.alpha_lat",
+        "rad/s2",
+        lat,
+        Load::RootAngular,
+        "Yaw acceleration of the root attachment, positive moving the tip to +y",
+    );
+    let tor = Plane::Torsion;
+    input(
+        b,
+        "T_tip",
+        "N.m",
+        tor,
+        Load::Tip,
+        "Torque about the boom axis at the tip (tail-rotor thrust x hub height), right-handed about +x",
+    );
+    for i in 0..STRIPS {
+        let doc = format!("Torque per length on strip {} of 20, right-handed about +x", i + 1);
+        input(b, format!("t_x[{}]", i + 1), "N.m/m", tor, Load::Strip(i), doc);
+    }
+    input(
+        b,
+        "root.alpha_x",
+        "rad/s2",
+        tor,
+        Load::RootAcceleration,
+        "Roll acceleration of the root attachment, positive as the twist",
+    );
+}
+
+fn lateral_outputs(b: &mut Builder) {
+    let lat = Plane::Lateral;
+    b.output(
+        "tip.v",
+        "m",
+        Some("mm"),
+        Output::TipDeflection(lat),
+        "Lateral tip deflection v(L), +y, relative to the root",
+    );
+    b.output("tip.v_dot", "m/s", Some("mm/s"), Output::TipVelocity(lat), "Lateral tip velocity");
+    b.output("tip.v_ddot", "m/s2", None, Output::TipAcceleration(lat), "Lateral tip acceleration");
+    for i in 0..STRIPS {
+        let doc = format!("Lateral deflection at the centre of strip {} of 20, x = {}L/40", i + 1, 2 * i + 1);
+        b.output(format!("v[{}]", i + 1), "m", Some("mm"), Output::StripDeflection(lat, i), doc);
+    }
+    b.output("root.Q_lat", "N", None, Output::RootShear(lat), "Lateral root shear by force summation (+y)");
+    b.output(
+        "root.M_lat",
+        "N.m",
+        None,
+        Output::RootMoment(lat),
+        "Lateral root bending moment by force summation (EI v''(0) when clamped)",
+    );
+    b.output(
+        "root.strain_lat",
+        "m/m",
+        Some("µε"),
+        Output::RootStrain(lat),
+        "Lateral root bending strain at the -y fibre, tension positive",
+    );
+}
+
+fn torsion_outputs(b: &mut Builder) {
+    let tor = Plane::Torsion;
+    b.output(
+        "tip.phi",
+        "rad",
+        Some("deg"),
+        Output::TipDeflection(tor),
+        "Tip twist, right-handed about +x, relative to the root",
+    );
+    b.output("tip.phi_dot", "rad/s", None, Output::TipVelocity(tor), "Tip twist rate");
+    b.output("root.T", "N.m", None, Output::RootShear(tor), "Root torque by force summation, applied and inertial");
+    b.output(
+        "root.tau",
+        "Pa",
+        None,
+        Output::RootShearStress,
+        "Bredt shear stress in the root skin, T/(2 A delta), A = pi D^2/4",
+    );
+}
+
+fn set_polar<const K: usize>(c: &mut BoomConfig, v: Value) -> Result<(), ParamError> {
+    c.structure.masses[K].polar = real(v);
+    Ok(())
+}
+
+const POLAR_SETTERS: [Apply; MASSES] = [set_polar::<0>, set_polar::<1>, set_polar::<2>, set_polar::<3>];

@@ -18,6 +18,8 @@ const UNITS: &[(&str, [i32; 4], &[(&str, f64)])] = &[
     ("m/s", [0, 1, -1, 0], &[("mm/s", 1e3)]),
     ("m/s2", [0, 1, -2, 0], &[]),
     ("rad/s2", [0, 0, -2, 1], &[]),
+    ("rad/s", [0, 0, -1, 1], &[("deg/s", 57.29577951308232)]),
+    ("N.m/m", [1, 1, -2, 0], &[]),
     ("kg", [1, 0, 0, 0], &[]),
     ("kg.m2", [1, 2, 0, 0], &[]),
     ("rad/(N.m)", [-1, -2, 2, 1], &[]),
@@ -207,13 +209,13 @@ fn structure(x: &mut Xml, table: &[Variable]) {
         let i = (v.vr + 1).to_string();
         x.empty("Unknown", &[("index", &i), ("dependencies", &deps.join(" "))]);
     };
-    let inputs: Vec<&str> =
-        table.iter().filter(|v| matches!(v.role, Role::Input(_))).map(|v| v.name.as_str()).collect();
     x.open("ModelStructure", &[]);
     x.open("Outputs", &[]);
     for v in table {
         if let Role::Output(o) = v.role {
-            unknown(x, v, if o.has_feedthrough() { inputs.clone() } else { Vec::new() });
+            let planes = o.feedthrough();
+            let fed = |i: &&Variable| matches!(i.role, Role::Input(input) if planes.contains(&input.plane));
+            unknown(x, v, table.iter().filter(fed).map(|i| i.name.as_str()).collect());
         }
     }
     x.close("Outputs");

@@ -1,5 +1,5 @@
-//! Numerical bending modes of any boom: a p-version finite-element model
-//! on x̄ = x/L with hierarchical beam elements.
+//! Numerical modes of any boom, in bending or in torsion: a p-version
+//! finite-element model on x̄ = x/L with hierarchical elements.
 //!
 //! Why this method: between its concentrated masses the boom is smooth (its
 //! taper is polynomial), so a few high-order elements whose ends sit at the
@@ -10,14 +10,18 @@
 //! Legendre polynomial P_k: the stiffness of a uniform element is then
 //! diagonal in the bubbles, and the matrices stay well conditioned at any p.
 //!
-//! ρ is linear and κ a quartic in x̄, so Gauss–Legendre with p + 4 points
-//! integrates every element matrix exactly. The generalised eigenproblem
+//! Torsion (a second-order operator) uses rod elements: linear end
+//! functions (φ continuous) and bubbles with B_k′ = P_{k−1}.
+//!
+//! ρ and κ are polynomials of degree ≤ 4 in x̄ (the section formulas along
+//! the taper), so Gauss–Legendre with p + 4 points integrates every element
+//! matrix exactly. The generalised eigenproblem
 //! K x = λ M x is solved in inverse form, as the eigenvalues μ = 1/λ of
 //! L⁻¹ M L⁻ᵀ with K = L Lᵀ after a symmetric diagonal scaling: the low modes,
 //! the ones we keep, are then the largest eigenvalues, which a dense
 //! symmetric solver gets to full relative precision.
 
-use crate::physics::structure::Layout;
+use crate::physics::structure::{Layout, Operator};
 use gauss_quad::GaussLegendre;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use std::sync::Arc;
@@ -41,17 +45,23 @@ impl Default for Mesh {
 /// The element partition and the boom's mass law, shared by all modes.
 #[derive(Debug, PartialEq)]
 pub struct Elements {
+    pub operator: Operator,
     /// Element ends on [0, 1], increasing.
     pub nodes: Vec<f64>,
     pub order: usize,
-    /// ρ(x̄) = density[0] + density[1] x̄.
-    pub density: [f64; 2],
+    /// ρ(x̄) = Σ density[i] x̄ⁱ.
+    pub density: Vec<f64>,
 }
 
 impl Elements {
-    /// Local functions per element: 4 Hermite + (p − 1) bubbles.
+    /// Local functions per element: the end functions and (p − 1) bubbles.
     fn locals(&self) -> usize {
-        self.order + 3
+        2 * self.operator.node_dofs() + self.order - 1
+    }
+
+    /// ρ(x̄).
+    pub fn density(&self, x: f64) -> f64 {
+        self.density.iter().rev().fold(0.0, |acc, c| acc * x + c)
     }
 
     /// The element holding x̄, and its local coordinate ξ ∈ [−1, 1].
@@ -77,7 +87,7 @@ impl ElementMode {
         let el = &self.elements;
         let (e, xi) = el.locate(x);
         let jacobian = 0.5 * (el.nodes[e + 1] - el.nodes[e]);
-        let basis = Basis::at(xi, el.order, jacobian);
+        let basis = Basis::at(el.operator, xi, el.order, jacobian);
         let c = &self.coefficients[e * el.locals()..(e + 1) * el.locals()];
         let values = match k {
             0 => &basis.value,
@@ -102,7 +112,7 @@ impl ElementMode {
             let jacobian = 0.5 * (w[1] - w[0]);
             sum += rule.integrate(lo, hi, |x| {
                 let xi = (2.0 * x - w[0] - w[1]) / (w[1] - w[0]);
-                let basis = Basis::at(xi, el.order, jacobian);
+                let basis = Basis::at(el.operator, xi, el.order, jacobian);
                 g(x) * c.iter().zip(&basis.value).map(|(c, v)| c * v).sum::<f64>()
             });
         }
@@ -118,9 +128,31 @@ struct Basis {
 }
 
 impl Basis {
+    fn at(operator: Operator, xi: f64, order: usize, jacobian: f64) -> Basis {
+        match operator {
+            Operator::Bending => Basis::beam(xi, order, jacobian),
+            Operator::Torsion => Basis::rod(xi, order),
+        }
+    }
+
+    /// Linear end functions, then the bubbles B_k = ∫P_{k−1} = (P_k − P_{k−2})/(2k − 1),
+    /// which vanish at both ends.
+    fn rod(xi: f64, order: usize) -> Basis {
+        let (p, dp) = legendre_with_slopes(xi, order);
+        let mut value = vec![0.5 * (1.0 - xi), 0.5 * (1.0 + xi)];
+        let mut slope = vec![-0.5, 0.5];
+        let mut curvature = vec![0.0, 0.0];
+        for k in 2..=order {
+            value.push((p[k] - p[k - 2]) / (2.0 * k as f64 - 1.0));
+            slope.push(p[k - 1]);
+            curvature.push(dp[k - 1]);
+        }
+        Basis { value, slope, curvature }
+    }
+
     /// Hermite functions with slope DOFs in x̄ (hence the Jacobian), then the
     /// bubbles B_k = ∫∫P_k, which vanish with their slope at both ends.
-    fn at(xi: f64, order: usize, jacobian: f64) -> Basis {
+    fn beam(xi: f64, order: usize, jacobian: f64) -> Basis {
         let p = legendre(xi, order + 2);
         let j = jacobian;
         let (x2, x3) = (xi * xi, xi * xi * xi);
@@ -149,6 +181,16 @@ fn legendre(xi: f64, n: usize) -> Vec<f64> {
         p.push(((2.0 * kf + 1.0) * xi * p[k] - kf * p[k - 1]) / (kf + 1.0));
     }
     p
+}
+
+/// P_k(ξ) and P_k′(ξ), k = 0…n, with P′_{k+1} = P′_{k−1} + (2k + 1) P_k.
+fn legendre_with_slopes(xi: f64, n: usize) -> (Vec<f64>, Vec<f64>) {
+    let p = legendre(xi, n.max(1));
+    let mut dp = vec![0.0, 1.0];
+    for k in 1..n {
+        dp.push(dp[k - 1] + (2 * k + 1) as f64 * p[k]);
+    }
+    (p, dp)
 }
 
 /// The lowest `count` modes of a boom: dimensionless eigenvalues
@@ -194,12 +236,14 @@ pub fn modes(layout: &Layout, mesh: Mesh, count: usize) -> Option<Vec<(f64, Elem
     Some(modes)
 }
 
-/// The sign convention of the closed-form cantilever modes: φ_n(1) has the
-/// sign of (−1)ⁿ (or, where the tip does not move, φ_n′(1) has).
+/// The sign convention of the closed-form modes: in bending φ_n(1) has the
+/// sign of (−1)ⁿ, in torsion that of (−1)ⁿ⁺¹ (or, where the tip does not
+/// move, φ_n′(1) has).
 fn oriented(mut mode: ElementMode, n: usize) -> ElementMode {
     let tip = mode.derivative(0, 1.0);
     let probe = if tip.abs() > 1e-6 { tip } else { mode.derivative(1, 1.0) };
-    let want = if n % 2 == 0 { 1.0 } else { -1.0 };
+    let even = (n % 2 == 0) == (mode.elements.operator == Operator::Bending);
+    let want = if even { 1.0 } else { -1.0 };
     if probe * want < 0.0 {
         mode.coefficients.iter_mut().for_each(|c| *c = -*c);
     }
@@ -211,13 +255,20 @@ fn partition(layout: &Layout, mesh: Mesh) -> Elements {
     let mut nodes = vec![0.0];
     for w in layout.breakpoints().windows(2) {
         let pieces = ((w[1] - w[0]) / mesh.max_element).ceil().max(1.0) as usize;
-        nodes.extend((1..=pieces).map(|i| if i == pieces { w[1] } else { w[0] + (w[1] - w[0]) * i as f64 / pieces as f64 }));
+        nodes.extend((1..=pieces).map(|i| {
+            if i == pieces {
+                w[1]
+            } else {
+                w[0] + (w[1] - w[0]) * i as f64 / pieces as f64
+            }
+        }));
     }
-    Elements { nodes, order: mesh.order.max(2), density: layout.density }
+    Elements { operator: layout.operator, nodes, order: mesh.order.max(2), density: layout.density.clone() }
 }
 
-/// Global numbering: (w, w′) at each node, w(0) = 0 always and w′(0) = 0
-/// when clamped; then each element's bubbles.
+/// Global numbering: in bending (w, w′) at each node, w(0) = 0 always and
+/// w′(0) = 0 when clamped; in torsion φ at each node, φ(0) = 0 when clamped;
+/// then each element's bubbles.
 struct Dofs {
     /// For each element, the global index of each local function (None: fixed at 0).
     map: Vec<Vec<Option<usize>>>,
@@ -227,22 +278,23 @@ struct Dofs {
 impl Dofs {
     fn new(el: &Elements, root_rotates: bool) -> Dofs {
         let nodes = el.nodes.len();
+        let per_node = el.operator.node_dofs();
         let mut next = 0;
-        let mut node_dof = vec![[None, None]; nodes];
+        let mut node_dof = vec![Vec::new(); nodes];
         for (i, slot) in node_dof.iter_mut().enumerate() {
-            let free = [i > 0, i > 0 || root_rotates];
-            for (d, f) in slot.iter_mut().zip(free) {
-                if f {
-                    *d = Some(next);
+            // The last node DOF is the one the root spring holds (w′ or φ).
+            for d in 0..per_node {
+                let free = i > 0 || (d == per_node - 1 && root_rotates);
+                slot.push(free.then(|| {
                     next += 1;
-                }
+                    next - 1
+                }));
             }
         }
         let map = (0..nodes - 1)
             .map(|e| {
-                let [w0, t0] = node_dof[e];
-                let [w1, t1] = node_dof[e + 1];
-                let mut local = vec![w0, t0, w1, t1];
+                let mut local = node_dof[e].clone();
+                local.extend(node_dof[e + 1].iter().copied());
                 local.extend((2..=el.order).map(|_| {
                     next += 1;
                     Some(next - 1)
@@ -268,30 +320,39 @@ fn assemble(layout: &Layout, el: &Elements, dofs: &Dofs) -> (DMatrix<f64>, DMatr
         let jacobian = 0.5 * (w[1] - w[0]);
         for &(xi, weight) in rule.as_node_weight_pairs() {
             let x = w[0] + (xi + 1.0) * jacobian;
-            let basis = Basis::at(xi, el.order, jacobian);
-            let stiffness = weight * layout.stiffness(x) / jacobian.powi(3);
-            let mass = weight * layout.density(x) * jacobian;
+            let basis = Basis::at(el.operator, xi, el.order, jacobian);
+            // ∫κ (dᵈN/dx̄ᵈ)² dx̄ with dx̄ = J dξ and d/dx̄ = (1/J) d/dξ.
+            let (strain, power) = match el.operator {
+                Operator::Bending => (&basis.curvature, 3),
+                Operator::Torsion => (&basis.slope, 1),
+            };
+            let stiffness = weight * layout.stiffness(x) / jacobian.powi(power);
+            let mass = weight * el.density(x) * jacobian;
             for (a, ga) in dofs.map[e].iter().enumerate() {
                 let Some(ga) = *ga else { continue };
                 for (b, gb) in dofs.map[e].iter().enumerate() {
                     let Some(gb) = *gb else { continue };
-                    k[(ga, gb)] += stiffness * basis.curvature[a] * basis.curvature[b];
+                    k[(ga, gb)] += stiffness * strain[a] * strain[b];
                     m[(ga, gb)] += mass * basis.value[a] * basis.value[b];
                 }
             }
         }
     }
+    let per_node = el.operator.node_dofs();
     for lumped in &layout.masses {
         let node = el.nodes.iter().position(|&x| (x - lumped.station).abs() <= 1e-9).expect("masses sit on nodes");
-        let (e, local) = if node == 0 { (0, 0) } else { (node - 1, 2) };
+        let (e, local) = if node == 0 { (0, 0) } else { (node - 1, per_node) };
+        // In torsion the lumped "mass" is the polar inertia, on φ.
         if let Some(g) = dofs.map[e][local] {
             m[(g, g)] += lumped.mass;
         }
-        if let Some(g) = dofs.map[e][local + 1] {
-            m[(g, g)] += lumped.rotary;
+        if per_node == 2 {
+            if let Some(g) = dofs.map[e][local + 1] {
+                m[(g, g)] += lumped.rotary;
+            }
         }
     }
-    if let (Some(spring), Some(g)) = (layout.root_spring, dofs.map[0][1]) {
+    if let (Some(spring), Some(g)) = (layout.root_spring, dofs.map[0][per_node - 1]) {
         k[(g, g)] += spring;
     }
     (k, m)

@@ -4,10 +4,14 @@
 //! - `modes`: the uniform clamped boom's cantilever modes in closed form;
 //! - `fe`: numerical modes of any other boom (hierarchical beam elements);
 //! - `shape`: one mode shape, whichever way it was computed;
-//! - `boom`: the modal basis and every load projection on it;
+//! - `basis`: one family's modes with every load projection on them;
+//! - `boom`: the configured boom, with a basis per family (vertical, lateral, torsion);
+//! - `family`: one family's modes in motion;
 //! - `load`, `oscillator`, `simulation`: the loads, the exact step, the boom in motion.
 
+pub mod basis;
 pub mod boom;
+pub mod family;
 pub mod fe;
 pub mod load;
 pub mod modes;
@@ -22,4 +26,4 @@ pub use load::{LoadShape, Loads, RotorLoad, STRIPS};
 pub use modes::{ModeShape, Roots};
 pub use section::{BoomGeometry, Section};
 pub use simulation::{BoomState, RootLoads, Simulation};
-pub use structure::{PointMass, GAUGES, MASSES};
+pub use structure::{Plane, PointMass, GAUGES, MASSES};

@@ -28,6 +28,8 @@ pub struct BoomGeometry {
     pub density: f64,
     /// Young's modulus E [Pa].
     pub young: f64,
+    /// Shear modulus G [Pa].
+    pub shear: f64,
     /// Mass of internal equipment per length m_c [kg/m].
     pub equipment_mass: f64,
     /// Equivalent-diameter parameter γ (Table 3).
@@ -49,6 +51,7 @@ impl Default for BoomGeometry {
             stringers: 10,
             density: 2700.0,
             young: 72e9,
+            shear: 27e9,
             equipment_mass: 30.0,
             gamma: 0.0,
             paper_section: true,
@@ -72,6 +75,12 @@ pub struct Section {
     pub rigidity: f64,
     /// Reference time t0 = L²/b, b = √(EI/m_L) [s].
     pub t0: f64,
+    /// Torsional rigidity of the closed thin-walled tube (Bredt),
+    /// GJ = G (π/4) D³ δ, stringers neglected [N·m²].
+    pub torsion_rigidity: f64,
+    /// Polar mass moment of inertia per length, (m_L − m_c)(D/2)²: the
+    /// structure at the skin radius, the equipment on the axis [kg·m].
+    pub polar_inertia: f64,
 }
 
 impl BoomGeometry {
@@ -107,6 +116,8 @@ impl BoomGeometry {
         let inertia = PI / 64.0 * (d.powi(4) - inner.powi(4)) + stringer_inertia;
         let rigidity = self.young * inertia;
         let b = (rigidity / mass_per_length).sqrt();
+        let torsion_rigidity = self.shear * PI / 4.0 * d.powi(3) * self.skin;
+        let polar_inertia = (mass_per_length - self.equipment_mass) * 0.25 * d * d;
         Ok(Section {
             length: self.length,
             diameter: d,
@@ -115,6 +126,8 @@ impl BoomGeometry {
             inertia,
             rigidity,
             t0: self.length * self.length / b,
+            torsion_rigidity,
+            polar_inertia,
         })
     }
 
@@ -126,6 +139,7 @@ impl BoomGeometry {
             ("delta", self.skin),
             ("rho_b", self.density),
             ("E", self.young),
+            ("G", self.shear),
         ];
         for (name, v) in positive {
             ParamError::require(name, v, v.is_finite() && v > 0.0, "must be finite and > 0")?;

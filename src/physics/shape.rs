@@ -1,16 +1,18 @@
-//! One bending mode shape φ(x̄) on x̄ = x/L, whichever way it was computed:
-//! the closed-form cantilever mode of the uniform clamped boom, or a
+//! One mode shape φ(x̄) on x̄ = x/L, whichever way it was computed: the
+//! closed-form cantilever or twist mode of the uniform clamped boom, or a
 //! numerical mode of any other. Everything the modal basis needs of a
-//! shape is asked here, and only here do the two kinds differ.
+//! shape is asked here, and only here do the kinds differ.
 
 use crate::physics::fe::ElementMode;
 use crate::physics::modes::ModeShape;
-use std::f64::consts::PI;
+use std::f64::consts::{PI, SQRT_2};
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
     /// X_n of the uniform clamped boom (ρ = 1): closed-form integrals.
     Cantilever(ModeShape),
+    /// √2 sin(β x̄), β = (2n − 1)π/2: twist of the uniform clamped boom.
+    Twist(f64),
     /// A mode of the element model, with the boom's mass law ρ(x̄).
     Numerical(ElementMode),
 }
@@ -23,6 +25,7 @@ impl Shape {
     pub fn value(&self, x: f64) -> f64 {
         match self {
             Shape::Cantilever(s) => s.value(x),
+            Shape::Twist(b) => SQRT_2 * (b * x).sin(),
             Shape::Numerical(s) => s.derivative(0, x),
         }
     }
@@ -31,6 +34,7 @@ impl Shape {
     pub fn slope(&self, x: f64) -> f64 {
         match self {
             Shape::Cantilever(s) => s.derivative(1, x),
+            Shape::Twist(b) => SQRT_2 * b * (b * x).cos(),
             Shape::Numerical(s) => s.derivative(1, x),
         }
     }
@@ -39,6 +43,7 @@ impl Shape {
     pub fn curvature(&self, x: f64) -> f64 {
         match self {
             Shape::Cantilever(s) => s.derivative(2, x),
+            Shape::Twist(b) => -SQRT_2 * b * b * (b * x).sin(),
             Shape::Numerical(s) => s.derivative(2, x),
         }
     }
@@ -47,6 +52,7 @@ impl Shape {
     pub fn integral(&self, a: f64, b: f64) -> f64 {
         match self {
             Shape::Cantilever(s) => s.integral(a, b),
+            Shape::Twist(beta) => SQRT_2 * ((beta * a).cos() - (beta * b).cos()) / beta,
             Shape::Numerical(s) => s.integrate(a, b, 0, |_| 1.0),
         }
     }
@@ -55,6 +61,11 @@ impl Shape {
     pub fn half_sine(&self) -> f64 {
         match self {
             Shape::Cantilever(s) => s.half_sine_projection(),
+            // ½π √2 · ½ ∫₀¹ [cos((π − β)x̄) − cos((π + β)x̄)] dx̄, β ≠ π.
+            Shape::Twist(b) => {
+                let sinc = |w: f64| w.sin() / w;
+                0.25 * PI * SQRT_2 * (sinc(PI - b) - sinc(PI + b))
+            }
             Shape::Numerical(s) => s.integrate(0.0, 1.0, SINE_EXTRA, |x| 0.5 * PI * (PI * x).sin()),
         }
     }
@@ -62,11 +73,8 @@ impl Shape {
     /// ∫_s^1 ρ φ dx̄: the inertia-load resultant outboard of s per unit q̈.
     pub fn mass_integral(&self, s: f64) -> f64 {
         match self {
-            Shape::Cantilever(shape) => shape.integral(s, 1.0),
-            Shape::Numerical(m) => {
-                let [r0, r1] = m.elements.density;
-                m.integrate(s, 1.0, 0, |x| r0 + r1 * x)
-            }
+            Shape::Cantilever(_) | Shape::Twist(_) => self.integral(s, 1.0),
+            Shape::Numerical(m) => m.integrate(s, 1.0, 0, |x| m.elements.density(x)),
         }
     }
 
@@ -79,10 +87,9 @@ impl Shape {
             Shape::Cantilever(shape) => {
                 (1.0 - s) * shape.derivative(-1, 1.0) - (shape.derivative(-2, 1.0) - shape.derivative(-2, s))
             }
-            Shape::Numerical(m) => {
-                let [r0, r1] = m.elements.density;
-                m.integrate(s, 1.0, 0, |x| (x - s) * (r0 + r1 * x))
-            }
+            // √2 [−(x̄ − s) cos βx̄/β + sin βx̄/β²]_s^1
+            Shape::Twist(b) => SQRT_2 * (-(1.0 - s) * b.cos() / b + (b.sin() - (b * s).sin()) / (b * b)),
+            Shape::Numerical(m) => m.integrate(s, 1.0, 0, |x| (x - s) * m.elements.density(x)),
         }
     }
 }

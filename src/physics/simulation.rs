@@ -1,160 +1,111 @@
-//! A boom in motion: the modal state, exact steps, and the outputs an
-//! engineer reads (tip motion, root and gauge loads by force summation,
-//! strain). It works on any modal basis: nothing here asks how the modes
-//! were found.
+//! A boom in motion: the clock shared by its three families of modes —
+//! vertical bending, lateral bending, torsion — which step together.
 
-use crate::physics::boom::{Boom, BoomConfig, Mode};
 use crate::error::ParamError;
-use crate::physics::load::{Loads, STRIPS};
-use crate::physics::structure::GAUGES;
-use crate::physics::oscillator::StepCoefficients;
-use num_complex::Complex64;
+use crate::physics::boom::{Boom, BoomConfig};
+pub use crate::physics::family::{Family, FamilyState, RootLoads, RotorDrive};
+use crate::physics::structure::Plane;
 use serde::{Deserialize, Serialize};
-use std::cell::{Cell, Ref, RefCell};
 
 /// Everything that changes in time: a plain value, snapshot with serde.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct BoomState {
     /// Time [s]; also the rotor's azimuth clock (ψ = Ω t).
     pub time: f64,
-    /// Modal coordinates q_n [m] and their rates [m/s].
-    pub q: Vec<f64>,
-    pub q_dot: Vec<f64>,
-    /// External loads at `time`, and their rates (first-order hold).
-    pub loads: Loads,
-    pub rates: Loads,
     /// Rounding carried by the compensated sum of the step sizes that made
     /// `time`: part of the state, so that a restored run repeats bit for bit.
     pub time_carry: f64,
-}
-
-/// Coefficients of one step size, for every mode.
-#[derive(Clone, Debug)]
-struct StepCache {
-    h: f64,
-    modes: Vec<StepCoefficients>,
-    /// (x, ẋ) response to each rotor harmonic m ≥ 1, per mode, amplitude included.
-    rotor: Vec<[Complex64; 2]>,
+    pub vertical: FamilyState,
+    pub lateral: FamilyState,
+    pub torsion: FamilyState,
 }
 
 /// The simulated boom.
 #[derive(Clone, Debug)]
 pub struct Simulation {
     boom: Boom,
-    state: BoomState,
-    /// Modal forces of the external loads at `time`, and their rates.
-    force: ModalLoad,
-    force_rate: ModalLoad,
-    /// e^{i m θ(time)} for m = 0…N: the rotor harmonics' phasors now.
-    phasors: Vec<Complex64>,
-    /// Constant (m = 0) part of the rotor load's modal force, per mode.
-    rotor_mean: Vec<f64>,
-    /// Whether any load rate is non-zero (first-order hold active).
-    ramping: bool,
-    cache: Option<StepCache>,
-    /// Resultant force and root moment of the strip loads alone.
-    strip_resultant: (f64, f64),
-    /// Moment of the strip loads about each gauge station, computed on the
-    /// first gauge read after the strips change (None until then).
-    strip_gauge_moments: Cell<Option<[f64; GAUGES]>>,
-    /// What the outputs need now, recomputed on first use after a change of
-    /// state, time or load (so a step followed by a new load costs one).
-    now: RefCell<Now>,
-    stale: Cell<bool>,
-}
-
-/// Modal accelerations, the applied resultant (force, root moment), the tip
-/// acceleration and the root loads, now.
-#[derive(Clone, Debug, Default)]
-struct Now {
-    accel: Vec<f64>,
-    applied: (f64, f64),
-    /// The rotor load's resultant now [N].
-    rotor: f64,
-    tip_acceleration: f64,
-    root: RootLoads,
-}
-
-/// Root loads: shear [N], bending moment [N·m], bottom-fibre strain [1].
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct RootLoads {
-    pub shear: f64,
-    pub moment: f64,
-    pub strain: f64,
+    time: f64,
+    time_carry: f64,
+    /// Vertical, lateral, torsion: the order of [`Plane::ALL`].
+    families: [Family; 3],
 }
 
 impl Simulation {
     /// A boom at rest at t = 0 with no external load.
     pub fn new(config: BoomConfig) -> Result<Simulation, ParamError> {
         let boom = Boom::new(config)?;
-        let n = boom.modes.len();
-        let state = BoomState { q: vec![0.0; n], q_dot: vec![0.0; n], ..BoomState::default() };
-        let rotor_mean = boom.modes.iter().map(|m| m.rotor.first().copied().unwrap_or(0.0)).collect();
-        let mut sim = Simulation {
-            boom,
-            state,
-            force: ModalLoad::new(n),
-            force_rate: ModalLoad::new(n),
-            phasors: Vec::new(),
-            rotor_mean,
-            ramping: false,
-            cache: None,
-            strip_resultant: (0.0, 0.0),
-            strip_gauge_moments: Cell::new(None),
-            now: RefCell::new(Now { accel: vec![0.0; n], ..Now::default() }),
-            stale: Cell::new(true),
+        let rotor = RotorDrive {
+            load: boom.config.rotor.clone(),
+            harmonics: boom.harmonics.clone(),
+            amplitudes: boom.rotor.clone(),
         };
-        sim.update_phasors();
-        Ok(sim)
+        let families = [
+            Family::new(boom.vertical.clone(), rotor, 0.0),
+            Family::new(boom.lateral.clone(), RotorDrive::default(), 0.0),
+            Family::new(boom.torsion.clone(), RotorDrive::default(), 0.0),
+        ];
+        Ok(Simulation { boom, time: 0.0, time_carry: 0.0, families })
     }
 
     pub fn boom(&self) -> &Boom {
         &self.boom
     }
 
-    pub fn state(&self) -> &BoomState {
-        &self.state
-    }
-
     pub fn time(&self) -> f64 {
-        self.state.time
+        self.time
     }
 
-    /// Whether load rates are set (first-order hold over the next steps).
+    pub fn family(&self, plane: Plane) -> &Family {
+        &self.families[plane as usize]
+    }
+
+    pub fn family_mut(&mut self, plane: Plane) -> &mut Family {
+        &mut self.families[plane as usize]
+    }
+
+    /// The vertical family: the paper's plane.
+    pub fn vertical(&self) -> &Family {
+        self.family(Plane::Vertical)
+    }
+
+    pub fn vertical_mut(&mut self) -> &mut Family {
+        self.family_mut(Plane::Vertical)
+    }
+
+    /// Whether any family's loads ramp (first-order hold over the next step).
     pub fn is_ramping(&self) -> bool {
-        self.ramping
+        self.families.iter().any(Family::is_ramping)
+    }
+
+    pub fn state(&self) -> BoomState {
+        let [v, l, t] = &self.families;
+        BoomState {
+            time: self.time,
+            time_carry: self.time_carry,
+            vertical: v.state().clone(),
+            lateral: l.state().clone(),
+            torsion: t.state().clone(),
+        }
     }
 
     /// Restores a state of this same boom (as taken by [`Simulation::state`]).
     pub fn set_state(&mut self, state: BoomState) -> Result<(), ParamError> {
-        let n = self.boom.modes.len();
-        if state.q.len() != n || state.q_dot.len() != n {
-            return Err(ParamError::new(
-                "nModes",
-                state.q.len() as f64,
-                format!("state has another mode count than {n}"),
-            ));
+        let mut next = self.families.clone();
+        let states = [state.vertical, state.lateral, state.torsion];
+        for (family, s) in next.iter_mut().zip(states) {
+            family.set_state(s, state.time)?;
         }
-        self.state = state;
-        self.force.update(&self.boom.modes, None, &self.state.loads);
-        self.force_rate.update(&self.boom.modes, None, &self.state.rates);
-        self.ramping = self.state.rates != Loads::default();
-        self.update_strip_resultant();
-        self.update_phasors();
-        self.stale.set(true);
+        (self.families, self.time, self.time_carry) = (next, state.time, state.time_carry);
         Ok(())
     }
 
     /// Moves the clock to `time` (e.g. the master's communication point),
     /// the state unchanged.
     pub fn set_time(&mut self, time: f64) {
-        if time != self.state.time {
-            self.state.time = time;
-            self.state.time_carry = 0.0;
-            if !self.phasors.is_empty() {
-                self.update_phasors();
-                self.stale.set(true);
-            }
+        if time != self.time {
+            self.time = time;
+            self.time_carry = 0.0;
+            self.families[0].update_phasors(time);
         }
     }
 
@@ -162,356 +113,22 @@ impl Simulation {
     /// loads), continuing from the current state.
     pub fn reconfigure(&mut self, config: BoomConfig) -> Result<(), ParamError> {
         let mut next = Simulation::new(config)?;
-        next.set_state(self.state.clone())?;
+        next.set_state(self.state())?;
         *self = next;
         Ok(())
     }
 
-    /// Initial modal displacements and velocities (the paper's φ, ξ
-    /// projected on the modes); missing entries are zero.
-    pub fn set_initial_modes(&mut self, q: &[f64], q_dot: &[f64]) {
-        for (n, (x, v)) in self.state.q.iter_mut().zip(self.state.q_dot.iter_mut()).enumerate() {
-            *x = q.get(n).copied().unwrap_or(0.0);
-            *v = q_dot.get(n).copied().unwrap_or(0.0);
-        }
-        self.stale.set(true);
-    }
-
-    /// Holds `loads` from now on (rates stay as they are).
-    pub fn set_loads(&mut self, loads: &Loads) {
-        let strips_changed = loads.strips != self.state.loads.strips;
-        self.force.update(&self.boom.modes, Some(&self.state.loads), loads);
-        self.state.loads = *loads;
-        if strips_changed {
-            self.update_strip_resultant();
-        }
-        self.stale.set(true);
-    }
-
-    /// Holds a new total force `F_z` and tip force, strip loads unchanged:
-    /// two multiply-adds per mode.
-    pub fn set_point_loads(&mut self, total: f64, tip: f64) {
-        self.state.loads.total = total;
-        self.state.loads.tip = tip;
-        self.force.update_points(&self.boom.modes, total, tip);
-        self.stale.set(true);
-    }
-
-    /// Rates of the loads over the coming steps (first-order hold).
-    pub fn set_load_rates(&mut self, rates: &Loads) {
-        self.force_rate.update(&self.boom.modes, Some(&self.state.rates), rates);
-        self.state.rates = *rates;
-        self.ramping = *rates != Loads::default();
-    }
-
-    /// Holds new point loads and root motion (a_z, α), strip loads unchanged.
-    pub fn set_point_loads_and_root_motion(&mut self, total: f64, tip: f64, motion: [f64; 2]) {
-        let loads = &mut self.state.loads;
-        (loads.total, loads.tip, loads.root_motion) = (total, tip, motion);
-        self.force.update_base(&self.boom.modes, &self.state.loads);
-        self.stale.set(true);
-    }
-
-    fn update_strip_resultant(&mut self) {
-        let strips = Loads { strips: self.state.loads.strips, ..Loads::default() };
-        self.strip_resultant = strips.resultant(self.boom.section.length);
-        self.strip_gauge_moments.set(None);
-    }
-
-    fn strip_gauge_moment(&self, k: usize) -> f64 {
-        let moments = self.strip_gauge_moments.get().unwrap_or_else(|| {
-            let q = &self.state.loads.strips;
-            let moments = std::array::from_fn(|g| self.boom.gauges[g].per_strip.iter().zip(q).map(|(c, q)| c * q).sum());
-            self.strip_gauge_moments.set(Some(moments));
-            moments
-        });
-        moments[k]
-    }
-
-    /// The modal accelerations and applied resultant, recomputed if stale.
-    fn now(&self) -> Ref<'_, Now> {
-        if self.stale.get() {
-            self.refresh(&mut self.now.borrow_mut());
-            self.stale.set(false);
-        }
-        self.now.borrow()
-    }
-
-    fn refresh(&self, now: &mut Now) {
-        let length = self.boom.section.length;
-        let rotor = self.boom.config.rotor.force_scale()
-            * self.boom.harmonics.iter().zip(&self.phasors).map(|(h, z)| h.amplitude * z.re).sum::<f64>();
-        now.rotor = rotor;
-        let loads = &self.state.loads;
-        let (strip_force, strip_moment) = self.strip_resultant;
-        // The rotor load is the half-sine shape: its resultant acts at mid-boom.
-        now.applied = (
-            strip_force + loads.total + loads.tip + rotor,
-            strip_moment + 0.5 * length * (loads.total + rotor) + length * loads.tip,
-        );
-        let motion = self.state.q.iter().zip(&self.state.q_dot).zip(&self.force.modal);
-        for ((a, m), ((x, v), f)) in now.accel.iter_mut().zip(&self.boom.modes).zip(motion) {
-            let osc = m.oscillator;
-            *a = f - 2.0 * osc.zeta * osc.omega * v - osc.omega * osc.omega * x;
-        }
-        if !self.phasors.is_empty() {
-            for (a, m) in now.accel.iter_mut().zip(&self.boom.modes) {
-                *a += m.rotor.iter().zip(&self.phasors).map(|(r, z)| r * z.re).sum::<f64>();
-            }
-        }
-        (now.tip_acceleration, now.root) = self.inertia_balance(now.applied, loads.root_motion, &now.accel);
-    }
-
-    fn update_phasors(&mut self) {
-        if self.boom.harmonics.is_empty() {
-            return;
-        }
-        let count = self.boom.harmonics.len();
-        let base = Complex64::from_polar(1.0, self.boom.rotor_angle(self.state.time));
-        self.phasors.clear();
-        let mut z = Complex64::new(1.0, 0.0);
-        for _ in 0..count {
-            self.phasors.push(z);
-            z *= base;
-        }
-    }
-
-    fn step_cache(&mut self, h: f64) -> &StepCache {
-        if self.cache.as_ref().is_none_or(|c| c.h != h) {
-            let boom = &self.boom;
-            let orders = boom.harmonics.iter().skip(1);
-            let rotor = boom
-                .modes
-                .iter()
-                .flat_map(|m| {
-                    orders
-                        .clone()
-                        .zip(m.rotor.iter().skip(1))
-                        .map(move |(harm, amp)| m.oscillator.harmonic_response(h, harm.frequency).map(|r| r * *amp))
-                })
-                .collect();
-            let modes = boom.modes.iter().map(|m| m.oscillator.coefficients(h)).collect();
-            self.cache = Some(StepCache { h, modes, rotor });
-        }
-        self.cache.as_ref().expect("cache was just filled")
-    }
-
-    /// Advances by `h` > 0 exactly: inputs held (or ramped at their rates)
-    /// over the step, the rotor load integrated in closed form.
+    /// Advances every family by `h` > 0 exactly (an idle one costs nothing).
     pub fn step(&mut self, h: f64) {
-        self.step_cache(h);
-        let cache = self.cache.as_ref().expect("filled by step_cache");
-        let rotor_phasors = self.phasors.get(1..).unwrap_or(&[]);
-        let harmonics = rotor_phasors.len();
-        let state = &mut self.state;
-        let inputs = cache.modes.iter().zip(&self.force.modal).zip(&self.force_rate.modal).zip(&self.rotor_mean);
-        let states = state.q.iter_mut().zip(state.q_dot.iter_mut());
-        for (n, ((((c, &f), &f1), &mean), (x, v))) in inputs.zip(states).enumerate() {
-            let f0 = f + mean;
-            let d = &c.phi_minus_identity;
-            let mut x1 = *x + (d[0][0] * *x + d[0][1] * *v) + c.hold[0] * f0 + c.ramp[0] * f1;
-            let mut v1 = *v + (d[1][0] * *x + d[1][1] * *v) + c.hold[1] * f0 + c.ramp[1] * f1;
-            if harmonics > 0 {
-                let responses = &cache.rotor[n * harmonics..(n + 1) * harmonics];
-                for (z, [dx, dv]) in rotor_phasors.iter().zip(responses) {
-                    x1 += (z * dx).re;
-                    v1 += (z * dv).re;
-                }
-            }
-            (*x, *v) = (x1, v1);
+        for family in &mut self.families {
+            family.step(h);
         }
         // Compensated (Kahan) sum: the rotor phase N Ω t must not drift
         // with the rounding of thousands of step sizes.
-        let increment = h - state.time_carry;
-        let time = state.time + increment;
-        state.time_carry = (time - state.time) - increment;
-        state.time = time;
-        if self.ramping {
-            // Project the advanced loads afresh rather than accumulate
-            // modal forces: the state alone then determines them.
-            let loads = state.loads.advanced(&state.rates, h);
-            self.set_loads(&loads);
-        }
-        if harmonics > 0 {
-            self.update_phasors();
-        }
-        self.stale.set(true);
-    }
-
-    /// q̈_n from the equation of motion, now.
-    pub fn modal_acceleration(&self, n: usize) -> f64 {
-        self.now().accel[n]
-    }
-
-    /// Σ_n c_n(mode) · s_n for a per-mode weight and a per-mode signal.
-    fn modal_sum(&self, weight: impl Fn(&Mode) -> f64, signal: impl Fn(usize) -> f64) -> f64 {
-        self.boom.modes.iter().enumerate().map(|(n, m)| weight(m) * signal(n)).sum()
-    }
-
-    /// Tip deflection w(L) [m].
-    pub fn tip_deflection(&self) -> f64 {
-        self.modal_sum(|m| m.tip, |n| self.state.q[n])
-    }
-
-    /// Tip velocity [m/s].
-    pub fn tip_velocity(&self) -> f64 {
-        self.modal_sum(|m| m.tip, |n| self.state.q_dot[n])
-    }
-
-    /// Tip acceleration [m/s²].
-    pub fn tip_acceleration(&self) -> f64 {
-        self.now().tip_acceleration
-    }
-
-    /// Deflection w(x) at any x ∈ [0, L] [m].
-    pub fn deflection(&self, x: f64) -> f64 {
-        let xi = x / self.boom.section.length;
-        self.modal_sum(|m| m.shape.value(xi), |n| self.state.q[n])
-    }
-
-    /// Deflection at the centre of strip i (0-based) [m].
-    pub fn strip_deflection(&self, i: usize) -> f64 {
-        self.modal_sum(|m| m.at_strips[i], |n| self.state.q[n])
-    }
-
-    /// Deflections at all strip centres [m].
-    pub fn strip_deflections(&self) -> [f64; STRIPS] {
-        std::array::from_fn(|i| self.strip_deflection(i))
-    }
-
-    /// Root shear, moment and strain by force summation: the applied loads
-    /// minus the inertia loads m_L ẅ, exact in the static limit for any mode count.
-    pub fn root_loads(&self) -> RootLoads {
-        self.now().root
-    }
-
-    /// The jump of (tip acceleration, root loads) when `loads` are added at
-    /// an instant: the direct feedthrough, i.e. the exact partial derivatives
-    /// of those outputs with respect to the loads (the model is linear).
-    pub fn feedthrough(&self, loads: &Loads) -> (f64, RootLoads) {
-        let mut modal = ModalLoad::new(self.boom.modes.len());
-        modal.update(&self.boom.modes, None, loads);
-        self.inertia_balance(loads.resultant(self.boom.section.length), loads.root_motion, &modal.modal)
-    }
-
-    /// The jump of the gauge moments when `loads` are added at an instant
-    /// (their exact partial derivatives, as for [`Simulation::feedthrough`]).
-    pub fn gauge_feedthrough(&self, loads: &Loads) -> [f64; GAUGES] {
-        let mut modal = ModalLoad::new(self.boom.modes.len());
-        modal.update(&self.boom.modes, None, loads);
-        std::array::from_fn(|k| {
-            let g = &self.boom.gauges[k];
-            let strips: f64 = g.per_strip.iter().zip(&loads.strips).map(|(c, q)| c * q).sum();
-            self.gauge_balance(k, g.per_total * loads.total + g.per_tip * loads.tip + strips, loads, &modal.modal)
-        })
-    }
-
-    /// Bending moment [N·m] at gauge `k` by force summation over what lies
-    /// outboard of it: applied loads minus inertia loads, masses included.
-    pub fn gauge_moment(&self, k: usize) -> f64 {
-        let now = self.now();
-        let g = &self.boom.gauges[k];
-        let loads = &self.state.loads;
-        let applied = g.per_total * loads.total + g.per_tip * loads.tip + g.per_rotor * now.rotor;
-        self.gauge_balance(k, applied + self.strip_gauge_moment(k), loads, &now.accel)
-    }
-
-    /// Bottom-fibre strain at gauge `k`, (D/2) M/EI there [1].
-    pub fn gauge_strain(&self, k: usize) -> f64 {
-        self.gauge_moment(k) * self.boom.gauges[k].strain_per_moment
-    }
-
-    fn gauge_balance(&self, k: usize, applied: f64, loads: &Loads, accel: &[f64]) -> f64 {
-        let arm: f64 = self.boom.modes.iter().zip(accel).map(|(m, a)| m.gauge_arm[k] * a).sum();
-        let sec = &self.boom.section;
-        let [a_z, alpha] = loads.root_motion;
-        let [first, second] = self.boom.gauges[k].rigid;
-        applied - sec.mass_per_length * sec.length * sec.length * arm - first * a_z - second * alpha
-    }
-
-    /// Tip acceleration and root loads from the applied (force, moment) and
-    /// the modal accelerations: one pass, the root loads by force summation.
-    fn inertia_balance(&self, (force, moment): (f64, f64), [a_z, alpha]: [f64; 2], accel: &[f64]) -> (f64, RootLoads) {
-        let (mut tip, mut area, mut arm) = (0.0, 0.0, 0.0);
-        for (m, a) in self.boom.modes.iter().zip(accel) {
-            tip += m.tip * a;
-            area += m.area * a;
-            arm += m.moment_arm * a;
-        }
-        let sec = &self.boom.section;
-        let inertia = sec.mass_per_length * sec.length;
-        let mut moment = moment - inertia * sec.length * arm;
-        let mut shear = force - inertia * area;
-        if a_z != 0.0 || alpha != 0.0 {
-            // The rigid-body inertia of the moving root's boom.
-            let [mass, first, second] = self.boom.rigid;
-            shear -= mass * a_z + first * alpha;
-            moment -= first * a_z + second * alpha;
-        }
-        (tip, RootLoads { shear, moment, strain: moment * self.boom.strain_per_moment })
-    }
-
-    /// Root moment from the mode shapes' curvature, EI w''(0): converges
-    /// slowly with the mode count; kept to compare against force summation.
-    pub fn curvature_root_moment(&self) -> f64 {
-        let sec = &self.boom.section;
-        sec.rigidity / (sec.length * sec.length) * self.modal_sum(|m| m.shape.curvature(0.0), |n| self.state.q[n])
-    }
-
-    /// Mechanical energy ½ m_L L Σ (q̇² + ω² q²) [J] (orthonormal modes).
-    pub fn energy(&self) -> f64 {
-        let sec = &self.boom.section;
-        let sum = self.modal_sum(|m| m.oscillator.omega.powi(2), |n| self.state.q[n].powi(2))
-            + self.modal_sum(|_| 1.0, |n| self.state.q_dot[n].powi(2));
-        0.5 * sec.mass_per_length * sec.length * sum
-    }
-}
-
-/// A load set projected on the modes. The strip part is kept apart so that
-/// a new `F_z` or tip force costs two multiply-adds per mode, and strips
-/// cost 20 per mode only when they change.
-#[derive(Clone, Debug)]
-struct ModalLoad {
-    /// Modal force of the strip loads alone.
-    strips: Vec<f64>,
-    /// Modal force of the root's motion (empty while the root is still).
-    base: Vec<f64>,
-    /// Modal force of all the loads.
-    modal: Vec<f64>,
-}
-
-impl ModalLoad {
-    fn new(modes: usize) -> Self {
-        ModalLoad { strips: vec![0.0; modes], base: Vec::new(), modal: vec![0.0; modes] }
-    }
-
-    /// Projects `new`; the strips only if they differ from `old` (or no `old`).
-    fn update(&mut self, modes: &[Mode], old: Option<&Loads>, new: &Loads) {
-        if old.is_none_or(|o| o.strips != new.strips) {
-            for (s, m) in self.strips.iter_mut().zip(modes) {
-                *s = m.per_strip.iter().zip(&new.strips).map(|(p, q)| p * q).sum();
-            }
-        }
-        self.update_base(modes, new);
-    }
-
-    /// Projects the root's motion, then the point loads.
-    fn update_base(&mut self, modes: &[Mode], loads: &Loads) {
-        self.base.clear();
-        if loads.moves_root() {
-            let [a_z, alpha] = loads.root_motion;
-            self.base.extend(modes.iter().map(|m| m.per_base[0] * a_z + m.per_base[1] * alpha));
-        }
-        self.update_points(modes, loads.total, loads.tip);
-    }
-
-    /// Projects new point loads onto the modes, with the strip part kept.
-    fn update_points(&mut self, modes: &[Mode], total: f64, tip: f64) {
-        for ((f, m), s) in self.modal.iter_mut().zip(modes).zip(&self.strips) {
-            *f = m.per_total * total + m.per_tip * tip + s;
-        }
-        for (f, b) in self.modal.iter_mut().zip(&self.base) {
-            *f += b;
-        }
+        let increment = h - self.time_carry;
+        let time = self.time + increment;
+        self.time_carry = (time - self.time) - increment;
+        self.time = time;
+        self.families[0].update_phasors(time);
     }
 }

@@ -1,6 +1,7 @@
 //! The boom as built: the taper law, concentrated masses on its axis (tail
-//! rotor and gearboxes, fin, stabiliser) and the flexibility of its root
-//! attachment; and how its mass and stiffness vary along it.
+//! rotor and gearboxes, fin, stabiliser), the flexibility of its root
+//! attachment in each plane; and how its mass and stiffness vary along it,
+//! in bending and in torsion.
 
 use crate::error::ParamError;
 use crate::physics::section::{BoomGeometry, Section};
@@ -18,21 +19,62 @@ pub struct PointMass {
     pub mass: f64,
     /// Station from the root, 0 < x ≤ L [m].
     pub station: f64,
-    /// Rotary inertia about the bending axis [kg·m²]: it resists w′.
+    /// Rotary inertia about the bending axes [kg·m²]: it resists w′ and v′.
     pub rotary: f64,
+    /// Polar inertia about the boom axis [kg·m²]: it resists the twist.
+    pub polar: f64,
 }
 
 impl Default for PointMass {
     /// No mass, at the default boom's tip.
     fn default() -> Self {
-        PointMass { mass: 0.0, station: 4.0, rotary: 0.0 }
+        PointMass { mass: 0.0, station: 4.0, rotary: 0.0, polar: 0.0 }
     }
 }
 
 impl PointMass {
     /// Whether it adds anything to the boom.
     pub fn is_present(&self) -> bool {
-        self.mass > 0.0 || self.rotary > 0.0
+        self.mass > 0.0 || self.rotary > 0.0 || self.polar > 0.0
+    }
+}
+
+/// The three uncoupled families of motion (masses sit on the axis).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Plane {
+    /// Bending in z, w(x, t).
+    Vertical,
+    /// Bending in y, v(x, t).
+    Lateral,
+    /// Twist about x, φ(x, t).
+    Torsion,
+}
+
+impl Plane {
+    pub const ALL: [Plane; 3] = [Plane::Vertical, Plane::Lateral, Plane::Torsion];
+
+    pub fn operator(self) -> Operator {
+        match self {
+            Plane::Vertical | Plane::Lateral => Operator::Bending,
+            Plane::Torsion => Operator::Torsion,
+        }
+    }
+}
+
+/// The differential operator of a family: EI w⁗ or −(GJ φ′)′.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Operator {
+    Bending,
+    Torsion,
+}
+
+impl Operator {
+    /// Degrees of freedom at an element node: (w, w′), or φ.
+    pub fn node_dofs(self) -> usize {
+        match self {
+            Operator::Bending => 2,
+            Operator::Torsion => 1,
+        }
     }
 }
 
@@ -42,69 +84,167 @@ pub struct Structure {
     /// false: the equivalent uniform boom; true: D(x) = (1 + γ)(D1 + (D2 − D1) x/L).
     pub taper: bool,
     pub masses: [PointMass; MASSES],
-    /// Rotational flexibility of the root: w′(0) = c · M(0) [rad/(N·m)]; 0 = clamped.
+    /// Rotational flexibility of the root in pitch: w′(0) = c · M(0) [rad/(N·m)]; 0 = clamped.
     pub root_compliance: f64,
+    /// The same in yaw, v′(0) = c · M_lat(0), and in roll, φ(0) = c · T(0).
+    pub root_compliance_lat: f64,
+    pub root_compliance_torsion: f64,
 }
 
-const MASS_NAMES: [[&str; 3]; MASSES] = [
-    ["mass[1].m", "mass[1].x", "mass[1].J"],
-    ["mass[2].m", "mass[2].x", "mass[2].J"],
-    ["mass[3].m", "mass[3].x", "mass[3].J"],
-    ["mass[4].m", "mass[4].x", "mass[4].J"],
+const MASS_NAMES: [[&str; 4]; MASSES] = [
+    ["mass[1].m", "mass[1].x", "mass[1].J", "mass[1].Jx"],
+    ["mass[2].m", "mass[2].x", "mass[2].J", "mass[2].Jx"],
+    ["mass[3].m", "mass[3].x", "mass[3].J", "mass[3].Jx"],
+    ["mass[4].m", "mass[4].x", "mass[4].J", "mass[4].Jx"],
 ];
 
 impl Structure {
-    /// Whether this is the paper's boom: uniform, bare and clamped, whose
-    /// modes are known in closed form.
+    /// The root compliance of a plane.
+    pub fn compliance(&self, plane: Plane) -> f64 {
+        match plane {
+            Plane::Vertical => self.root_compliance,
+            Plane::Lateral => self.root_compliance_lat,
+            Plane::Torsion => self.root_compliance_torsion,
+        }
+    }
+
+    /// Whether a plane's modes are known in closed form: the boom is
+    /// uniform, clamped in that plane and bare of what that plane feels.
+    pub fn is_closed_form(&self, plane: Plane) -> bool {
+        let felt = |m: &PointMass| match plane.operator() {
+            Operator::Bending => m.mass > 0.0 || m.rotary > 0.0,
+            Operator::Torsion => m.polar > 0.0,
+        };
+        !self.taper && self.compliance(plane) == 0.0 && !self.masses.iter().any(felt)
+    }
+
+    /// Whether this is the paper's boom in the vertical plane.
     pub fn is_uniform_clamped(&self) -> bool {
-        !self.taper && self.root_compliance == 0.0 && !self.masses.iter().any(PointMass::is_present)
+        self.is_closed_form(Plane::Vertical)
     }
 
     pub fn validate(&self, length: f64) -> Result<(), ParamError> {
-        for (m, [mass, station, rotary]) in self.masses.iter().zip(MASS_NAMES) {
+        for (m, [mass, station, rotary, polar]) in self.masses.iter().zip(MASS_NAMES) {
             let finite_non_negative = |v: f64| v.is_finite() && v >= 0.0;
-            ParamError::require(mass, m.mass, finite_non_negative(m.mass), "must be finite and >= 0")?;
-            ParamError::require(rotary, m.rotary, finite_non_negative(m.rotary), "must be finite and >= 0")?;
+            for (name, v) in [(mass, m.mass), (rotary, m.rotary), (polar, m.polar)] {
+                ParamError::require(name, v, finite_non_negative(v), "must be finite and >= 0")?;
+            }
             let on_boom = m.station > 0.0 && m.station <= length;
             let why = format!("a mass must sit on the boom, 0 < x <= L = {length} m");
             ParamError::require(station, m.station, !m.is_present() || on_boom, &why)?;
         }
-        let c = self.root_compliance;
-        ParamError::require("root.compliance", c, c.is_finite() && c >= 0.0, "must be finite and >= 0 (0 = clamped)")
+        let compliances = [
+            ("root.compliance", self.root_compliance),
+            ("root.complianceLat", self.root_compliance_lat),
+            ("root.complianceTorsion", self.root_compliance_torsion),
+        ];
+        for (name, c) in compliances {
+            ParamError::require(name, c, c.is_finite() && c >= 0.0, "must be finite and >= 0 (0 = clamped)")?;
+        }
+        Ok(())
     }
 
-    /// The boom's distribution of mass and stiffness, dimensionless.
-    pub fn layout(&self, geometry: &BoomGeometry) -> Result<Layout, ParamError> {
-        let reference = if self.taper { geometry.tapered_section(0.0)? } else { geometry.section()? };
-        let tip = if self.taper { geometry.tapered_section(1.0)? } else { reference.clone() };
-        let (length, m_ref, ei_ref) = (reference.length, reference.mass_per_length, reference.rigidity);
+    /// A plane's distribution of mass and stiffness, dimensionless.
+    pub fn layout(&self, geometry: &BoomGeometry, plane: Plane) -> Result<Layout, ParamError> {
+        let operator = plane.operator();
+        let section_at = |x: f64| if self.taper { geometry.tapered_section(x) } else { geometry.section() };
+        let reference = section_at(0.0)?;
+        let scale = Scale::of(&reference, operator);
+        let length = reference.length;
+        let density = if !self.taper {
+            vec![1.0]
+        } else {
+            // Exact for the section laws: m is linear and i_x cubic in x̄.
+            let samples = match operator {
+                Operator::Bending => vec![0.0, 1.0],
+                Operator::Torsion => vec![0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0],
+            };
+            let values: Vec<f64> = samples
+                .iter()
+                .map(|&x| section_at(x).map(|s| Scale::of(&s, operator).mass / scale.mass))
+                .collect::<Result<_, _>>()?;
+            monomial(&samples, &values)
+        };
         let masses = self
             .masses
             .iter()
             .filter(|m| m.is_present())
-            .map(|m| Lumped {
-                station: m.station / length,
-                mass: m.mass / (m_ref * length),
-                rotary: m.rotary / (m_ref * length.powi(3)),
+            .map(|m| match operator {
+                Operator::Bending => Lumped {
+                    station: m.station / length,
+                    mass: m.mass / (scale.mass * length),
+                    rotary: m.rotary / (scale.mass * length.powi(3)),
+                },
+                Operator::Torsion => {
+                    Lumped { station: m.station / length, mass: m.polar / (scale.mass * length), rotary: 0.0 }
+                }
             })
+            .filter(|m| m.mass > 0.0 || m.rotary > 0.0)
             .collect();
-        let root_spring = (self.root_compliance > 0.0).then(|| length / (self.root_compliance * ei_ref));
+        let compliance = self.compliance(plane);
+        // k̄ = k L/EI in bending (w′ = (1/L) dw/dx̄); k̄ = k L/GJ in torsion.
+        let root_spring = (compliance > 0.0).then(|| length / (compliance * scale.stiffness));
         if let Some(k) = root_spring.filter(|k| !k.is_finite()) {
-            let why = format!("gives a root spring of {k} N.m/rad: use 0 for a clamped root");
-            return Err(ParamError::new("root.compliance", self.root_compliance, why));
+            let name = ["root.compliance", "root.complianceLat", "root.complianceTorsion"][plane as usize];
+            let why = format!("gives a root spring of {k}: use 0 for a clamped root");
+            return Err(ParamError::new(name, compliance, why));
         }
         Ok(Layout {
+            operator,
             geometry: self.taper.then(|| geometry.clone()),
-            density: [1.0, tip.mass_per_length / m_ref - 1.0],
+            density,
             reference,
+            scale,
             masses,
             root_spring,
         })
     }
 }
 
+/// Coefficients c of Σ cᵢ xⁱ through the points (xs, ys), by Newton's divided differences.
+fn monomial(xs: &[f64], ys: &[f64]) -> Vec<f64> {
+    let n = xs.len();
+    let mut d = ys.to_vec();
+    for j in 1..n {
+        for i in (j..n).rev() {
+            d[i] = (d[i] - d[i - 1]) / (xs[i] - xs[i - j]);
+        }
+    }
+    // Horner expansion of the Newton form into monomials.
+    let mut c = vec![0.0; n];
+    for i in (0..n).rev() {
+        for k in (1..n).rev() {
+            c[k] = c[k - 1] - xs[i] * c[k];
+        }
+        c[0] = d[i] - xs[i] * c[0];
+    }
+    c
+}
+
+/// The scales that make a family dimensionless: mass (or polar inertia) and
+/// stiffness per length of the root section, and the time t0 with ω = ω̄/t0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scale {
+    pub mass: f64,
+    pub stiffness: f64,
+    pub t0: f64,
+}
+
+impl Scale {
+    pub fn of(section: &Section, operator: Operator) -> Scale {
+        match operator {
+            Operator::Bending => Scale { mass: section.mass_per_length, stiffness: section.rigidity, t0: section.t0 },
+            Operator::Torsion => {
+                let (i, gj) = (section.polar_inertia, section.torsion_rigidity);
+                Scale { mass: i, stiffness: gj, t0: section.length * (i / gj).sqrt() }
+            }
+        }
+    }
+}
+
 /// A concentrated mass in the dimensionless frame: station x̄ = x/L, mass
-/// M/(m_ref L), rotary inertia J/(m_ref L³).
+/// M/(m_ref L), rotary inertia J/(m_ref L³); in torsion its polar inertia
+/// J_x/(i_ref L) takes the place of the mass.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Lumped {
     pub station: f64,
@@ -112,16 +252,20 @@ pub struct Lumped {
     pub rotary: f64,
 }
 
-/// The boom on x̄ = x/L ∈ [0, 1], relative to its root section (the
-/// reference): mass per length ρ(x̄) = m/m_ref and stiffness κ(x̄) = EI/EI_ref,
-/// the lumped masses and the root spring k̄ = k L/EI_ref (None: clamped).
+/// One family of the boom on x̄ = x/L ∈ [0, 1], relative to its root
+/// section: mass per length ρ(x̄) = m/m_ref (or i_x/i_ref) and stiffness
+/// κ(x̄) = EI/EI_ref (or GJ/GJ_ref), the lumped masses and the root spring
+/// k̄ (None: clamped).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Layout {
+    pub operator: Operator,
     /// The tapered boom's geometry; None for a uniform one (ρ = κ = 1).
     geometry: Option<BoomGeometry>,
-    /// ρ(x̄) = density[0] + density[1] x̄: both section laws are linear in D.
-    pub density: [f64; 2],
+    /// ρ(x̄) = Σ density[i] x̄ⁱ.
+    pub density: Vec<f64>,
+    /// The root section (the equivalent uniform one when untapered).
     pub reference: Section,
+    pub scale: Scale,
     pub masses: Vec<Lumped>,
     pub root_spring: Option<f64>,
 }
@@ -129,15 +273,17 @@ pub struct Layout {
 impl Layout {
     /// ρ(x̄).
     pub fn density(&self, x: f64) -> f64 {
-        self.density[0] + self.density[1] * x
+        self.density.iter().rev().fold(0.0, |acc, c| acc * x + c)
     }
 
     /// κ(x̄), from the section formulas at that station: a polynomial of
-    /// degree 4 in x̄, which the element quadrature integrates exactly.
+    /// degree ≤ 4 in x̄, which the element quadrature integrates exactly.
     pub fn stiffness(&self, x: f64) -> f64 {
         match &self.geometry {
             None => 1.0,
-            Some(g) => g.tapered_section(x).map_or(f64::NAN, |s| s.rigidity / self.reference.rigidity),
+            Some(g) => {
+                g.tapered_section(x).map_or(f64::NAN, |s| Scale::of(&s, self.operator).stiffness / self.scale.stiffness)
+            }
         }
     }
 
@@ -145,24 +291,23 @@ impl Layout {
     pub fn breakpoints(&self) -> Vec<f64> {
         let mut points: Vec<f64> = [0.0, 1.0].into_iter().chain(self.masses.iter().map(|m| m.station)).collect();
         points.sort_by(f64::total_cmp);
-        points.dedup_by(|b, a| *b - *a <= 1e-9);
+        points.dedup_by(|later, earlier| *later - *earlier <= 1e-9);
         points
     }
 
-    /// Mass moments about the root, ∫ m xᵏ dx + Σ M x_jᵏ (+ Σ J for k = 2), k = 0, 1, 2, [kg, kg·m, kg·m²].
+    /// ∫₀¹ ρ x̄ᵏ dx̄ + Σ μ x̄_jᵏ (+ Σ j for k = 2): the dimensionless moments.
+    fn moment(&self, k: i32) -> f64 {
+        let distributed: f64 = self.density.iter().enumerate().map(|(i, c)| c / (i as f64 + f64::from(k) + 1.0)).sum();
+        let lumped: f64 = self.masses.iter().map(|m| m.mass * m.station.powi(k)).sum();
+        let rotary: f64 = if k == 2 { self.masses.iter().map(|m| m.rotary).sum() } else { 0.0 };
+        distributed + lumped + rotary
+    }
+
+    /// Mass moments about the root, ∫ m xᵏ dx + Σ M x_jᵏ (+ Σ J for k = 2), k = 0, 1, 2,
+    /// [kg, kg·m, kg·m²]; in torsion the first is the total polar inertia [kg·m²].
     pub fn mass_moments(&self) -> [f64; 3] {
-        let sec = &self.reference;
-        let (m_ref, l) = (sec.mass_per_length, sec.length);
-        let [r0, r1] = self.density;
-        // ∫₀¹ (r0 + r1 x̄) x̄ᵏ dx̄ = r0/(k + 1) + r1/(k + 2)
-        let distributed = |k: f64| r0 / (k + 1.0) + r1 / (k + 2.0);
-        let lumped = |k: i32| self.masses.iter().map(|m| m.mass * m.station.powi(k)).sum::<f64>();
-        let rotary: f64 = self.masses.iter().map(|m| m.rotary).sum();
-        let scale = m_ref * l;
-        [
-            scale * (distributed(0.0) + lumped(0)),
-            scale * l * (distributed(1.0) + lumped(1)),
-            scale * l * l * (distributed(2.0) + lumped(2) + rotary),
-        ]
+        let l = self.reference.length;
+        let scale = self.scale.mass * l;
+        [scale * self.moment(0), scale * l * self.moment(1), scale * l * l * self.moment(2)]
     }
 }

@@ -1,0 +1,172 @@
+//! What the FMU reads of the physics: every output and calculated
+//! parameter, and the exact jumps of the feedthrough outputs (directional
+//! derivatives), by the variable table's roles.
+
+use super::variables::{Derived, Output};
+use crate::physics::boom::Boom;
+use crate::physics::load::Loads;
+use crate::physics::simulation::{RootLoads, Simulation};
+use crate::physics::structure::{Plane, GAUGES};
+
+/// The value of an output now.
+pub fn output(sim: &Simulation, output: Output) -> f64 {
+    let v = sim.vertical();
+    match output {
+        Output::TipDeflection(p) => sim.family(p).tip_deflection(),
+        Output::TipVelocity(p) => sim.family(p).tip_velocity(),
+        Output::TipAcceleration(p) => sim.family(p).tip_acceleration(),
+        Output::RootMoment(p) => sim.family(p).root_loads().moment,
+        Output::RootShear(p) => sim.family(p).root_loads().shear,
+        Output::RootStrain(p) => sim.family(p).root_loads().strain,
+        Output::RootShearStress => {
+            let t = sim.family(Plane::Torsion);
+            t.root_loads().shear * t.basis().stress_per_load
+        }
+        Output::RootStrainMax => v.root_loads().strain.hypot(sim.family(Plane::Lateral).root_loads().strain),
+        Output::GaugeStrainMax(k) => v.gauge_strain(k).hypot(sim.family(Plane::Lateral).gauge_strain(k)),
+        Output::RelativeDeflection => v.tip_deflection() / sim.boom().section.length,
+        Output::Modal(n) => v.state().q.get(n).copied().unwrap_or(0.0),
+        Output::StripDeflection(p, i) => sim.family(p).strip_deflection(i),
+        Output::GaugeMoment(p, k) => sim.family(p).gauge_moment(k),
+        Output::GaugeStrain(p, k) => sim.family(p).gauge_strain(k),
+        Output::RotorTotal => sim.boom().config.rotor.on_strips(sim.boom().section.length, sim.time()).0,
+        Output::RotorStrip(i) => sim.boom().config.rotor.on_strips(sim.boom().section.length, sim.time()).1[i],
+    }
+}
+
+/// The value of a calculated parameter.
+pub fn derived(boom: &Boom, derived: Derived) -> f64 {
+    let sec = &boom.section;
+    match derived {
+        Derived::Diameter => sec.diameter,
+        Derived::MassPerLength => sec.mass_per_length,
+        Derived::Inertia => sec.inertia,
+        Derived::Rigidity => sec.rigidity,
+        Derived::TorsionRigidity => sec.torsion_rigidity,
+        Derived::TimeScale => sec.t0,
+        Derived::BladeFrequency => boom.n_omega_bar(),
+        Derived::Frequency(plane, n) => boom.basis(plane).spectrum[n],
+        Derived::TotalMass => boom.vertical.rigid[0],
+    }
+}
+
+/// The instant jumps of the feedthrough outputs for a jump of the loads:
+/// their exact derivatives, the model being linear in its inputs.
+pub struct Jumps<'a> {
+    sim: &'a Simulation,
+    tip: [f64; 3],
+    root: [RootLoads; 3],
+    /// Gauge moments, vertical and lateral.
+    gauges: [[f64; GAUGES]; 2],
+}
+
+impl<'a> Jumps<'a> {
+    pub fn of(sim: &'a Simulation, delta: &[Loads; 3]) -> Jumps<'a> {
+        let jump = |p: Plane| sim.family(p).feedthrough(&delta[p as usize]);
+        let [(tv, rv), (tl, rl), (tt, rt)] = Plane::ALL.map(jump);
+        let gauges = [Plane::Vertical, Plane::Lateral].map(|p| sim.family(p).gauge_feedthrough(&delta[p as usize]));
+        Jumps { sim, tip: [tv, tl, tt], root: [rv, rl, rt], gauges }
+    }
+
+    /// ∂(output)/∂(loads) along the jump.
+    pub fn of_output(&self, output: Output) -> f64 {
+        let strain =
+            |p: Plane, k: usize| self.gauges[p as usize][k] * self.sim.family(p).basis().gauges[k].strain_per_moment;
+        match output {
+            Output::TipAcceleration(p) => self.tip[p as usize],
+            Output::RootMoment(p) => self.root[p as usize].moment,
+            Output::RootShear(p) => self.root[p as usize].shear,
+            Output::RootStrain(p) => self.root[p as usize].strain,
+            Output::RootShearStress => {
+                self.root[Plane::Torsion as usize].shear * self.sim.family(Plane::Torsion).basis().stress_per_load
+            }
+            Output::GaugeMoment(p, k) => self.gauges[p as usize][k],
+            Output::GaugeStrain(p, k) => strain(p, k),
+            Output::RootStrainMax => {
+                let now = [Plane::Vertical, Plane::Lateral].map(|p| self.sim.family(p).root_loads().strain);
+                norm_rate(now, [self.root[0].strain, self.root[1].strain])
+            }
+            Output::GaugeStrainMax(k) => {
+                let now = [Plane::Vertical, Plane::Lateral].map(|p| self.sim.family(p).gauge_strain(k));
+                norm_rate(now, [strain(Plane::Vertical, k), strain(Plane::Lateral, k)])
+            }
+            _ => 0.0,
+        }
+    }
+}
+
+/// d√(a² + b²) along (da, db): the chain rule, or where a = b = 0 (no
+/// derivative there) the one-sided rate √(da² + db²).
+fn norm_rate([a, b]: [f64; 2], [da, db]: [f64; 2]) -> f64 {
+    let norm = a.hypot(b);
+    if norm > 0.0 {
+        (a * da + b * db) / norm
+    } else {
+        da.hypot(db)
+    }
+}
+
+/// The initialisation log line: the root section and every family's frequencies.
+pub fn summary(boom: &Boom, start: f64) -> String {
+    let sec = &boom.section;
+    let list = |p: Plane| {
+        let b = boom.basis(p);
+        let f: Vec<String> = b.frequencies().iter().map(|f| format!("{f:.3}")).collect();
+        format!(
+            "{} {} modes at [{}] Hz",
+            if b.closed_form { "closed-form" } else { "numerical" },
+            name(p),
+            f.join(", ")
+        )
+    };
+    format!(
+        "initialized at t = {start} s: D = {:.4} m, m_L = {:.3} kg/m, EI = {:.4e} N.m2, GJ = {:.4e} N.m2, \
+         m_total = {:.2} kg; {}; {}; {}",
+        sec.diameter,
+        sec.mass_per_length,
+        sec.rigidity,
+        sec.torsion_rigidity,
+        boom.vertical.rigid[0],
+        list(Plane::Vertical),
+        list(Plane::Lateral),
+        list(Plane::Torsion)
+    )
+}
+
+/// RotorLoad's initialisation log line: the load it makes, no boom.
+pub fn rotor_summary(rotor: &crate::physics::load::RotorLoad, start: f64) -> String {
+    format!(
+        "initialized at t = {start} s: rotor at {} Hz, {} blades, load scale q_inf S_F alpha1 = {:.2} N",
+        rotor.frequency,
+        rotor.blades,
+        rotor.force_scale()
+    )
+}
+
+/// One Warning line per kept mode within ±10 % of a main-rotor order.
+pub fn placement_warnings(boom: &Boom) -> Vec<String> {
+    let margin = 100.0 * crate::physics::boom::PLACEMENT_MARGIN;
+    boom.near_rotor_orders()
+        .iter()
+        .map(|n| {
+            format!(
+                "frequency placement: {} mode {} at {:.3} Hz is within {margin:.0} % of the {}/rev rotor order \
+                 ({:.3} Hz): margin {:+.1} %",
+                name(n.plane),
+                n.mode,
+                n.frequency,
+                n.order,
+                n.order_frequency,
+                100.0 * n.margin
+            )
+        })
+        .collect()
+}
+
+fn name(plane: Plane) -> &'static str {
+    match plane {
+        Plane::Vertical => "vertical bending",
+        Plane::Lateral => "lateral bending",
+        Plane::Torsion => "torsion",
+    }
+}
