@@ -78,8 +78,10 @@ def test_a_mode_near_a_rotor_order_is_a_warning_and_initialisation_succeeds(fmu)
     inst, vr, status = slave(fmu, "placement", {}, log=cb)
     assert status == 0, "a placement warning leaves the status OK"
     warnings = [m for s, c, m in lines if s == 1 and c == "logStatusWarning"]
-    assert len(warnings) == 1, lines
-    assert "mode 2" in warnings[0] and "8/rev" in warnings[0] and "+4.7 %" in warnings[0], warnings[0]
+    # Both bending planes have the same structure: each warns once; torsion is far off.
+    assert len(warnings) == 2, lines
+    for plane, w in zip(["vertical", "lateral"], warnings):
+        assert f"{plane} bending mode 2" in w and "8/rev" in w and "+4.7 %" in w, w
     inst.terminate()
     inst.freeInstance()
 
