@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorLoad" guid="{e1151a4d-4638-217f-9eea-736d7395e12c}" description="The main-rotor load on a helicopter tail boom of Batrakov et al. (2017), eq. (2): total and per-strip vertical load for TailBoom&apos;s inputs" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorLoad" guid="{7a8d8d59-9919-7610-9a4c-5ee142286afb}" description="The main-rotor load on a helicopter tail boom of Batrakov et al. (2017), eq. (2): total and per-strip vertical load for TailBoom&apos;s inputs" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorLoad" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -178,6 +178,33 @@
     <ScalarVariable name="q_z[20]" valueReference="29" description="Rotor load per length averaged over strip 20 of 20 (feeds TailBoom&apos;s q_z[20])" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
+    <ScalarVariable name="tailRotor.thrust" valueReference="30" description="Mean tail-rotor thrust (+y): hover torque balance of the paper&apos;s class of helicopter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="2000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tailRotor.f" valueReference="31" description="Tail-rotor frequency (5.7 times the main rotor&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="34.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="tailRotor.N" valueReference="32" description="Number of tail-rotor blades (blade passage at N f)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="16" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="tailRotor.a1" valueReference="33" description="Vibratory thrust at the blade-passage frequency, relative to the mean" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tailRotor.a2" valueReference="34" description="Vibratory thrust at twice the blade-passage frequency, relative to the mean" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="tailRotor.phase" valueReference="35" description="Phase of the blade passage at t = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tailRotor.height" valueReference="36" description="Hub height above the boom axis: the thrust&apos;s arm about it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_tip_y" valueReference="37" description="Tail-rotor thrust on the boom tip (+y), T0 (1 + a1 cos theta + a2 cos 2 theta) (feeds TailBoom&apos;s F_tip_y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_tip" valueReference="38" description="Torque of the thrust at the hub height about the boom axis, -height F_tip_y (feeds TailBoom&apos;s T_tip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -202,6 +229,8 @@
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="10" dependencies="1 2 3 4 5 6 7 8 9"/>
@@ -225,6 +254,8 @@
       <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="38" dependencies="31 32 33 34 35 36 37"/>
+      <Unknown index="39" dependencies="31 32 33 34 35 36 37"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

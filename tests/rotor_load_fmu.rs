@@ -48,6 +48,32 @@ fn outputs_are_equation_2_on_the_strips() {
 }
 
 #[test]
+fn tail_rotor_outputs_are_a_mean_and_two_blade_passage_harmonics() {
+    common::packed_fmu();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/target/fmu/RotorLoad.fmu");
+    let import: Fmi2Import = fmi::import::from_path(path).expect("import RotorLoad.fmu");
+    let md = import.model_description();
+    let vr = |name: &str| md.model_variable_by_name(name).expect(name).value_reference;
+    let mut inst = import.instantiate_cs("tail", false, true).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.set_real(&[vr("tailRotor.thrust"), vr("tailRotor.phase")], &[1500.0, 0.3]).unwrap();
+    inst.set_integer(&[vr("tailRotor.N")], &[4]).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let h = 1e-4;
+    for k in 0..500 {
+        let t = k as f64 * h;
+        let theta = 0.3 + 4.0 * TAU * 34.3 * t; // 4 blades at the default 34.3 Hz
+        let thrust = 1500.0 * (1.0 + 0.10 * theta.cos() + 0.03 * (2.0 * theta).cos());
+        let mut out = [0.0; 2];
+        inst.get_real(&[vr("F_tip_y"), vr("T_tip")], &mut out).unwrap();
+        assert!((out[0] - thrust).abs() < 1e-12 * 1500.0, "t = {t}: {} vs {thrust}", out[0]);
+        assert!((out[1] + 1.2 * thrust).abs() < 1e-12 * 1800.0, "the hub 1.2 m above the axis: {}", out[1]);
+        inst.do_step(t, h, true).unwrap();
+    }
+}
+
+#[test]
 fn a_state_of_one_model_is_refused_by_the_other() {
     use std::ffi::CString;
     use tailboom::fmi::abi::*;

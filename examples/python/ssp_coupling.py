@@ -1,6 +1,7 @@
 """RotorLoad.fmu -> TailBoom.fmu as an SSP system (examples/ssp), run in
 fmpy's SSP master and in libcosim, against TailBoom's built-in exact rotor
-load: what coupling the load through the 20 strip inputs costs, per step.
+load: what coupling the load through the 20 strip inputs costs, per step;
+and the tail rotor's thrust and torque reaching the boom's tip.
 
 Both masters are Jacobi: each step the boom sees the rotor load of the step
 start, held over the step (and zero over the very first step in fmpy).
@@ -86,7 +87,23 @@ def coupling_errors(degrees=(1, 5, 10), seconds=4.0):
     return out
 
 
+def tail_rotor_response(seconds=3.0, deg=1, zeta=0.05):
+    """fmpy's SSP run with damping: time, the boom's lateral tip deflection and tip twist."""
+    h = deg / (360 * F_ROTOR)
+    with tempfile.TemporaryDirectory() as tmp:
+        _, archive = pack(tmp)
+        values = {**VARIANT3, "zeta": zeta}
+        params = ParameterSet(parameters=[Parameter(name=f"boom.{k}", value=v) for k, v in values.items()])
+        r = simulate_ssp(str(archive), stop_time=seconds, step_size=h, parameter_set=params)
+    return np.asarray(r["time"]), np.asarray(r["boom.tip.v"]), np.asarray(r["boom.tip.phi"])
+
+
 def main():
+    t, v, phi = tail_rotor_response()
+    late = t > t[-1] - 1.0
+    print(f"tail-rotor thrust through the SSP: tip.v {1e3 * v[late].mean():.3f} mm mean, "
+          f"{1e3 * (v[late].max() - v[late].min()):.4f} mm peak to peak; "
+          f"tip.phi {1e3 * phi[late].mean():.4f} mrad mean")
     print("RotorLoad -> TailBoom over 20 strips vs the built-in exact load, variant 3, 4 s")
     print(" step     fmpy simulate_ssp        libcosim")
     for deg, (a, b, peak) in coupling_errors().items():

@@ -181,7 +181,7 @@ impl Instance {
         let boom = sim.boom();
         if !self.model.has_inputs {
             // RotorLoad: a load source, with no boom of its own to report.
-            let message = readout::rotor_summary(&boom.config.rotor, self.start_time);
+            let message = readout::rotor_summary(&boom.config, self.start_time);
             self.log(Status::Ok, &message);
             return Ok(());
         }

@@ -31,6 +31,8 @@ pub fn output(sim: &Simulation, output: Output) -> f64 {
         Output::GaugeStrain(p, k) => sim.family(p).gauge_strain(k),
         Output::RotorTotal => sim.boom().config.rotor.on_strips(sim.boom().section.length, sim.time()).0,
         Output::RotorStrip(i) => sim.boom().config.rotor.on_strips(sim.boom().section.length, sim.time()).1[i],
+        Output::TailThrust => sim.boom().config.tail_rotor.thrust_at(sim.time()),
+        Output::TailTorque => sim.boom().config.tail_rotor.torque_at(sim.time()),
     }
 }
 
@@ -133,13 +135,19 @@ pub fn summary(boom: &Boom, start: f64) -> String {
     )
 }
 
-/// RotorLoad's initialisation log line: the load it makes, no boom.
-pub fn rotor_summary(rotor: &crate::physics::load::RotorLoad, start: f64) -> String {
+/// RotorLoad's initialisation log line: the loads it makes, no boom.
+pub fn rotor_summary(config: &crate::physics::boom::BoomConfig, start: f64) -> String {
+    let (rotor, tail) = (&config.rotor, &config.tail_rotor);
     format!(
-        "initialized at t = {start} s: rotor at {} Hz, {} blades, load scale q_inf S_F alpha1 = {:.2} N",
+        "initialized at t = {start} s: main rotor at {} Hz, {} blades, load scale q_inf S_F alpha1 = {:.2} N; \
+         tail rotor at {} Hz, {} blades, mean thrust {} N at {} m above the boom axis",
         rotor.frequency,
         rotor.blades,
-        rotor.force_scale()
+        rotor.force_scale(),
+        tail.frequency,
+        tail.blades,
+        tail.thrust,
+        tail.height
     )
 }
 

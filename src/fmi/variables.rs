@@ -111,9 +111,12 @@ pub enum Output {
     /// Bending moment and strain at gauge k.
     GaugeMoment(Plane, usize),
     GaugeStrain(Plane, usize),
-    /// RotorLoad: the total rotor load and its per-strip average.
+    /// RotorLoad: the total rotor load and its per-strip average, the tail
+    /// rotor's thrust and its torque.
     RotorTotal,
     RotorStrip(usize),
+    TailThrust,
+    TailTorque,
 }
 
 impl Output {
@@ -194,6 +197,7 @@ pub enum Depends {
     Loads(&'static [Plane]),
     /// RotorLoad's outputs: its own parameters.
     RotorLoad,
+    TailRotor,
 }
 
 /// One row of the table.
@@ -551,7 +555,77 @@ pub(super) fn rotor_load() -> Vec<Variable> {
         v.unit = Some("N/m");
         v.depends = Depends::RotorLoad;
     }
+    tail_rotor(&mut b);
     b.0
+}
+
+/// RotorLoad's tail rotor: its parameters and its thrust and torque on the tip.
+fn tail_rotor(b: &mut Builder) {
+    b.real_parameter(
+        "tailRotor.thrust",
+        Some("N"),
+        2000.0,
+        |c, v| Ok(c.tail_rotor.thrust = real(v)),
+        "Mean tail-rotor thrust (+y): hover torque balance of the paper's class of helicopter",
+    );
+    b.real_parameter(
+        "tailRotor.f",
+        Some("Hz"),
+        34.3,
+        |c, v| Ok(c.tail_rotor.frequency = real(v)),
+        "Tail-rotor frequency (5.7 times the main rotor's)",
+    );
+    b.parameter(
+        "tailRotor.N",
+        Value::Integer(2),
+        |c, v| Ok(c.tail_rotor.blades = checked("tailRotor.N", v, 1..=16)?),
+        "Number of tail-rotor blades (blade passage at N f)",
+    )
+    .range(1.0, 16.0);
+    b.real_parameter(
+        "tailRotor.a1",
+        None,
+        0.10,
+        |c, v| Ok(c.tail_rotor.harmonics[0] = real(v)),
+        "Vibratory thrust at the blade-passage frequency, relative to the mean",
+    );
+    b.real_parameter(
+        "tailRotor.a2",
+        None,
+        0.03,
+        |c, v| Ok(c.tail_rotor.harmonics[1] = real(v)),
+        "Vibratory thrust at twice the blade-passage frequency, relative to the mean",
+    );
+    b.real_parameter(
+        "tailRotor.phase",
+        Some("rad"),
+        0.0,
+        |c, v| Ok(c.tail_rotor.phase = real(v)),
+        "Phase of the blade passage at t = 0",
+    );
+    b.real_parameter(
+        "tailRotor.height",
+        Some("m"),
+        1.2,
+        |c, v| Ok(c.tail_rotor.height = real(v)),
+        "Hub height above the boom axis: the thrust's arm about it",
+    );
+    let v = b.push(
+        "F_tip_y",
+        Kind::Real,
+        Role::Output(Output::TailThrust),
+        "Tail-rotor thrust on the boom tip (+y), T0 (1 + a1 cos theta + a2 cos 2 theta) (feeds TailBoom's F_tip_y)",
+    );
+    v.unit = Some("N");
+    v.depends = Depends::TailRotor;
+    let v = b.push(
+        "T_tip",
+        Kind::Real,
+        Role::Output(Output::TailTorque),
+        "Torque of the thrust at the hub height about the boom axis, -height F_tip_y (feeds TailBoom's T_tip)",
+    );
+    v.unit = Some("N.m");
+    v.depends = Depends::TailRotor;
 }
 
 fn inputs(b: &mut Builder) {
@@ -716,6 +790,15 @@ impl Depends {
                 &["L", "q_inf", "S_F", "rotor.f", "rotor.N", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3"],
                 &["rotor.phase"],
             ],
+            Depends::TailRotor => vec![&[
+                "tailRotor.thrust",
+                "tailRotor.f",
+                "tailRotor.N",
+                "tailRotor.a1",
+                "tailRotor.a2",
+                "tailRotor.phase",
+                "tailRotor.height",
+            ]],
         };
         let mut names: Vec<&str> = groups.iter().flat_map(|g| g.iter().copied()).collect();
         names.sort_unstable();

@@ -5,7 +5,7 @@
 use crate::error::ParamError;
 pub use crate::physics::basis::MAX_MODES;
 use crate::physics::basis::{Basis, Request};
-use crate::physics::load::{Harmonic, LoadShape, RotorLoad};
+use crate::physics::load::{Harmonic, LoadShape, RotorLoad, TailRotor};
 use crate::physics::modes::Roots;
 use crate::physics::section::{BoomGeometry, Section};
 use crate::physics::structure::{Plane, Structure, GAUGES};
@@ -29,6 +29,8 @@ pub struct BoomConfig {
     pub zeta: f64,
     pub load_shape: LoadShape,
     pub rotor: RotorLoad,
+    /// The tail rotor's load (the RotorLoad model's outputs).
+    pub tail_rotor: TailRotor,
 }
 
 impl Default for BoomConfig {
@@ -43,6 +45,7 @@ impl Default for BoomConfig {
             zeta: 0.0,
             load_shape: LoadShape::HalfSine,
             rotor: RotorLoad::default(),
+            tail_rotor: TailRotor::default(),
         }
     }
 }
@@ -186,5 +189,6 @@ fn validate(config: &BoomConfig, length: f64) -> Result<(), ParamError> {
     let why = "the paper's rounded roots belong to the uniform clamped boom: \
                set paperRoots = false for a tapered boom, concentrated masses or a flexible root";
     ParamError::require("paperRoots", 1.0, !(generalised && config.roots == Roots::Paper), why)?;
+    config.tail_rotor.validate()?;
     config.rotor.validate()
 }

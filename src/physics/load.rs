@@ -208,3 +208,66 @@ impl RotorLoad {
 fn binomial(n: usize, k: usize) -> f64 {
     (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
 }
+
+/// The tail rotor's thrust on the boom tip (lateral, +y) and the torque its
+/// hub height above the boom axis adds: a mean plus the first two
+/// harmonics of the tail rotor's blade passage,
+/// T(t) = T0 [1 + a1 cos θ + a2 cos 2θ], θ = φ + N_t Ω_t t.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TailRotor {
+    /// Mean thrust T0 [N].
+    pub thrust: f64,
+    /// Tail-rotor frequency [Hz].
+    pub frequency: f64,
+    /// Blades N_t.
+    pub blades: u32,
+    /// Blade-passage harmonics a1, a2, relative to the mean.
+    pub harmonics: [f64; 2],
+    /// Phase φ [rad].
+    pub phase: f64,
+    /// Hub height above the boom axis [m].
+    pub height: f64,
+}
+
+impl Default for TailRotor {
+    /// Hover of a helicopter of the paper's class: 2 kN balances the main
+    /// rotor's torque (about 500 kW at 6.023 Hz, 13 kN·m) on a 6.5 m arm; a
+    /// two-bladed tail rotor at 5.7 times the main rotor's speed (34.3 Hz,
+    /// blade passage 68.7 Hz); 10 % and 3 % vibratory thrust at 1 and 2
+    /// times blade passage; hub 1.2 m above the boom axis, on the fin.
+    fn default() -> Self {
+        TailRotor { thrust: 2000.0, frequency: 34.3, blades: 2, harmonics: [0.10, 0.03], phase: 0.0, height: 1.2 }
+    }
+}
+
+impl TailRotor {
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let finite = [
+            ("tailRotor.thrust", self.thrust),
+            ("tailRotor.f", self.frequency),
+            ("tailRotor.a1", self.harmonics[0]),
+            ("tailRotor.a2", self.harmonics[1]),
+            ("tailRotor.phase", self.phase),
+            ("tailRotor.height", self.height),
+        ];
+        for (name, v) in finite {
+            ParamError::require(name, v, v.is_finite(), "must be finite")?;
+        }
+        let f = self.frequency;
+        ParamError::require("tailRotor.f", f, f >= 0.0, "must be >= 0")?;
+        let n = self.blades;
+        ParamError::require("tailRotor.N", n.into(), (1..=16).contains(&n), "must be 1…16 blades")
+    }
+
+    /// Thrust on the tip at time t, along +y [N].
+    pub fn thrust_at(&self, t: f64) -> f64 {
+        let theta = self.phase + f64::from(self.blades) * 2.0 * PI * self.frequency * t;
+        self.thrust * (1.0 + self.harmonics[0] * theta.cos() + self.harmonics[1] * (2.0 * theta).cos())
+    }
+
+    /// Torque about the boom axis (+x) of that thrust at the hub height:
+    /// (0, 0, h) × (0, T, 0) = −h T [N·m].
+    pub fn torque_at(&self, t: f64) -> f64 {
+        -self.height * self.thrust_at(t)
+    }
+}

@@ -22,7 +22,7 @@ pub mod simulation;
 pub mod structure;
 
 pub use boom::{Boom, BoomConfig, MAX_MODES};
-pub use load::{LoadShape, Loads, RotorLoad, STRIPS};
+pub use load::{LoadShape, Loads, RotorLoad, TailRotor, STRIPS};
 pub use modes::{ModeShape, Roots};
 pub use section::{BoomGeometry, Section};
 pub use simulation::{BoomState, RootLoads, Simulation};
