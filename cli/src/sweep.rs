@@ -214,8 +214,8 @@ fn timing(cases: usize, failed: usize, threads: usize, wall: Duration, spent: [D
         return;
     }
     let per_case = wall.as_secs_f64() * threads as f64 / cases as f64;
-    let ran = (cases - failed).max(1) as f64;
-    let [setup, stepping, analysis] = spent.map(|d| 1e3 * d.as_secs_f64() / ran);
+    // Per case of all: a failed case costs wall time but records none.
+    let [setup, stepping, analysis] = spent.map(|d| 1e3 * d.as_secs_f64() / cases as f64);
     println!(
         "{cases} cases ({failed} failed) in {:.2} s on {threads} threads: {:.1} cases/s",
         wall.as_secs_f64(),
