@@ -3,7 +3,7 @@
 //! the real boom (numerical modes), and the cost of computing its modes.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
-use tailboom::{Boom, BoomConfig, Loads, PointMass, Simulation};
+use tailboom::{Boom, BoomConfig, Loads, Plane, PointMass, Simulation};
 
 const H: f64 = 1e-3;
 
@@ -91,10 +91,33 @@ fn steps(c: &mut Criterion) {
     group.finish();
 }
 
+/// 4 vertical + 4 lateral + 4 torsion modes, every family loaded every
+/// step (a total and a tip load, root motion), beside the vertical alone.
+fn three_axes(c: &mut Criterion) {
+    let mut group = c.benchmark_group("three axes");
+    let live = |planes: &'static [Plane]| {
+        move |b: &mut criterion::Bencher| {
+            let mut s = Simulation::new(BoomConfig::default()).unwrap();
+            let mut k = 0.0;
+            b.iter(|| {
+                k += 1.0;
+                for &p in planes {
+                    s.family_mut(p).set_point_loads_and_root_motion(black_box(k), black_box(0.5 * k), [1e-3 * k, 0.0]);
+                }
+                s.step(H);
+                black_box(planes.iter().map(|&p| s.family(p).tip_deflection()).sum::<f64>())
+            })
+        }
+    };
+    group.bench_function("vertical only, 4 modes", live(&[Plane::Vertical]));
+    group.bench_function("all three, 4 + 4 + 4 modes", live(&[Plane::Vertical, Plane::Lateral, Plane::Torsion]));
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().warm_up_time(std::time::Duration::from_millis(500))
         .measurement_time(std::time::Duration::from_secs(2));
-    targets = steps, real_boom_modes
+    targets = steps, real_boom_modes, three_axes
 }
 criterion_main!(benches);

@@ -16,5 +16,5 @@ pub use error::ParamError;
 pub use physics::{boom, load, modes, oscillator, section, simulation};
 pub use physics::{
     Boom, BoomConfig, BoomGeometry, BoomState, LoadShape, Loads, ModeShape, Plane, PointMass, RootLoads, Roots,
-    RotorLoad, Section, Simulation, GAUGES, MASSES, MAX_MODES, STRIPS,
+    RotorLoad, Section, Simulation, TailRotor, GAUGES, MASSES, MAX_MODES, STRIPS,
 };

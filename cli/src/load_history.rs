@@ -3,14 +3,12 @@
 
 use anyhow::{bail, Context, Result};
 use std::path::Path;
+use tailboom::fmi::variables::{by_name, Role};
+use tailboom::TailRotor;
 
-/// The FMU inputs a history may drive.
+/// The FMU inputs a history may drive: any of TailBoom's inputs, in any plane.
 fn is_load_input(name: &str) -> bool {
-    if name == "F_z" || name == "F_tip_z" {
-        return true;
-    }
-    let strip = name.strip_prefix("q_z[").and_then(|s| s.strip_suffix(']'));
-    strip.and_then(|i| i.parse::<usize>().ok()).is_some_and(|i| (1..=tailboom::STRIPS).contains(&i))
+    by_name(name).is_some_and(|v| matches!(v.role, Role::Input(_)))
 }
 
 pub struct LoadHistory {
@@ -34,12 +32,12 @@ impl LoadHistory {
         let mut load_cols = Vec::new();
         for (j, name) in header.iter().enumerate().filter(|&(j, _)| j != time_col) {
             if !is_load_input(name) {
-                bail!("{}: column {name:?} is not a load input (F_z, F_tip_z, q_z[1]…q_z[20])", path.display());
+                bail!("{}: column {name:?} is not a load input (any TailBoom input: F_z, q_z[i], F_tip_z, F_y, q_y[i], F_tip_y, T_tip, t_x[i], root.a_z, …)", path.display());
             }
             load_cols.push(j);
         }
         if load_cols.is_empty() {
-            bail!("{}: no load columns (F_z, F_tip_z, q_z[1]…q_z[20])", path.display());
+            bail!("{}: no load columns (any TailBoom input: F_z, q_z[i], F_tip_z, F_y, q_y[i], F_tip_y, T_tip, t_x[i], root.a_z, …)", path.display());
         }
         let (mut time, mut rows) = (Vec::new(), Vec::new());
         for (line, record) in reader.records().enumerate() {
@@ -61,6 +59,31 @@ impl LoadHistory {
             bail!("{}: no data rows", path.display());
         }
         let columns = load_cols.iter().map(|&j| header[j].clone()).collect();
+        Ok(LoadHistory { columns, time, rows })
+    }
+
+    /// The tail rotor's thrust and hub torque (`F_tip_y`, `T_tip`), sampled
+    /// every `dt` over [0, `until`], with the columns of `with` (if any)
+    /// sampled alongside.
+    pub fn tail_rotor(rotor: &TailRotor, until: f64, dt: f64, with: Option<&LoadHistory>) -> Result<LoadHistory> {
+        let mut columns: Vec<String> = with.map(|h| h.columns.clone()).unwrap_or_default();
+        if columns.iter().any(|c| c == "F_tip_y" || c == "T_tip") {
+            bail!("--tail-rotor drives F_tip_y and T_tip: the load history must not have them too");
+        }
+        columns.extend(["F_tip_y".to_string(), "T_tip".to_string()]);
+        let n = (until / dt).ceil() as usize + 1;
+        let time: Vec<f64> = (0..=n).map(|k| k as f64 * dt).collect();
+        let rows = time
+            .iter()
+            .map(|&t| {
+                let mut row = vec![0.0; columns.len() - 2];
+                if let Some(h) = with {
+                    h.sample(t, &mut row);
+                }
+                row.extend([rotor.thrust_at(t), rotor.torque_at(t)]);
+                row
+            })
+            .collect();
         Ok(LoadHistory { columns, time, rows })
     }
 

@@ -11,7 +11,10 @@ use crate::{beam, BeamArgs, OutArgs};
 use anyhow::{Context, Result};
 use clap::Args;
 use std::path::{Path, PathBuf};
-use tailboom::{BoomConfig, RotorLoad};
+use tailboom::{BoomConfig, RotorLoad, TailRotor};
+
+/// The lateral and torsion outputs every simulate run records and plots.
+const THREE_AXES: [&str; 4] = ["tip.v", "tip.phi", "root.strain_lat", "root.strain_max"];
 use tailboom_analysis as analysis;
 
 #[derive(Args, Debug)]
@@ -27,6 +30,10 @@ pub struct SimulateArgs {
     /// Keep the built-in rotor load on together with --load
     #[arg(long)]
     pub rotor: bool,
+    /// Also drive the tip with the default tail rotor's thrust (F_tip_y, 2 kN mean plus
+    /// blade-passage harmonics at 68.6 Hz) and its torque at the 1.2 m hub height (T_tip)
+    #[arg(long)]
+    pub tail_rotor: bool,
     /// Also count the rainflow cycles of --fatigue-output: damage per flight hour, life, fatigue_cycles.csv and plots
     #[arg(long)]
     pub fatigue: bool,
@@ -74,9 +81,11 @@ impl RunArgs {
             None if self.rotor_f > 0.0 => 1.0 / (360.0 * self.rotor_f),
             None => anyhow::bail!("--rotor-f 0 has no azimuth step: give --step"),
         };
+        let params = self.params.resolve()?;
         Ok(Setup {
             gamma: beam.gamma()?,
-            paper_roots: !beam.exact_roots,
+            // The paper's rounded roots belong to its bare boom; a real one has numerical modes.
+            paper_roots: !beam.exact_roots && !params.iter().any(|(n, v)| generalises(n, v)),
             rotor,
             q_inf: self.q_inf,
             s_f: self.s_f,
@@ -85,7 +94,7 @@ impl RunArgs {
             rotor_f: self.rotor_f,
             duration: self.duration,
             step,
-            params: self.params.resolve()?,
+            params,
             record: Vec::new(),
         })
     }
@@ -98,9 +107,25 @@ impl RunArgs {
     }
 }
 
+/// Whether setting `name` to `value` makes the boom more than the paper's
+/// (tapered, loaded with masses, or flexibly held in pitch).
+pub fn generalises(name: &str, value: &str) -> bool {
+    let structural =
+        name == "taper" || name == "root.compliance" || name.starts_with("mass[") && !name.ends_with(".Jx");
+    let zero = matches!(value.trim(), "0" | "0.0" | "false") || value.trim().parse::<f64>().is_ok_and(|v| v == 0.0);
+    structural && !name.ends_with(".x") && !zero
+}
+
 pub fn run(args: &SimulateArgs) -> Result<()> {
-    let loads = args.load.as_deref().map(LoadHistory::read).transpose()?;
-    let setup = args.run.setup(&args.beam, loads.is_none() || args.rotor)?;
+    let history = args.load.as_deref().map(LoadHistory::read).transpose()?;
+    let mut setup = args.run.setup(&args.beam, history.is_none() || args.rotor)?;
+    let loads = if args.tail_rotor {
+        let until = args.run.duration + setup.step;
+        Some(LoadHistory::tail_rotor(&TailRotor::default(), until, setup.step / 8.0, history.as_ref())?)
+    } else {
+        history
+    };
+    setup.record.extend(THREE_AXES.iter().map(|s| s.to_string()));
     let fmu = args.run.open_fmu()?;
     let curve = args.metrics.sn.curve()?;
     let progress = &mut Progress::new("simulate");
@@ -114,13 +139,15 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let title = format!(
         "TailBoom.fmu: {}, {}, {} modes{}",
         args.beam.label()?,
-        beam::roots_name(args.beam.roots()),
+        beam::roots_name(if setup.paper_roots { tailboom::Roots::Paper } else { tailboom::Roots::Exact }),
         setup.modes,
         match (&args.load, setup.rotor) {
             (Some(_), true) => ", load history + rotor",
             (Some(_), false) => ", load history",
             (None, _) => ", paper rotor load",
         }
+        .to_string()
+            + if args.tail_rotor { " + tail rotor" } else { "" }
     );
     let png_path = args.out.out.join("simulate.png");
     plot_trace(&trace, &title, &png_path)?;
@@ -144,44 +171,62 @@ fn write_metrics(columns: &[String], fields: &[String], path: &Path) -> Result<(
 
 fn write_csv(trace: &Trace, path: &Path) -> Result<()> {
     let mut w = csv::Writer::from_path(path).with_context(|| format!("writing {}", path.display()))?;
-    w.write_record(["time_s", "tip_w_mm", "tip_acc_m_s2", "root_M_Nm", "root_strain_ue", "tip_rel_deflection"])?;
+    let header = ["time_s", "tip_w_mm", "tip_acc_m_s2", "root_M_Nm", "root_strain_ue", "tip_rel_deflection"];
+    let extra = ["tip_v_mm", "tip_phi_mrad", "root_strain_lat_ue", "root_strain_max_ue"];
+    w.write_record(header.iter().chain(&extra))?;
+    let axes: Vec<&[f64]> = THREE_AXES.iter().map(|n| trace.series(n).unwrap_or(&[])).collect();
+    let scale = [1e3, 1e3, 1e6, 1e6];
     for k in 0..trace.time.len() {
-        w.write_record([
+        let mut row = vec![
             trace.time[k].to_string(),
             (1e3 * trace.tip_w[k]).to_string(),
             trace.tip_acc[k].to_string(),
             trace.root_m[k].to_string(),
             (1e6 * trace.root_strain[k]).to_string(),
             trace.rel_deflection[k].to_string(),
-        ])?;
+        ];
+        row.extend(axes.iter().zip(scale).map(|(s, c)| s.get(k).map_or(String::new(), |v| (c * v).to_string())));
+        w.write_record(&row)?;
     }
     w.flush().with_context(|| format!("writing {}", path.display()))
 }
 
+/// Four panels: the vertical, lateral and torsional tip responses, and the root strains.
 fn plot_trace(trace: &Trace, title: &str, path: &Path) -> Result<()> {
-    let root = plot::canvas(path, (1400, 1000))?;
+    let root = plot::canvas(path, (1400, 1500))?;
     let root = root.titled(title, ("sans-serif", 28)).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let (top, bottom) = root.split_vertically(490);
+    let panels = root.split_evenly((4, 1));
     let x = 0.0..*trace.time.last().unwrap_or(&1.0);
     let series = |values: &[f64], scale: f64| -> Vec<(f64, f64)> {
         trace.time.iter().zip(values).map(|(&t, &v)| (t, scale * v)).collect()
     };
-    let tip = series(&trace.tip_w, 1e3);
-    let strain = series(&trace.root_strain, 1e6);
-    let panel = |title: &str, y_label: &str, points: Vec<(f64, f64)>, color| Panel {
+    let named = |name: &str| trace.series(name).unwrap_or(&[]);
+    let line = |label: &str, points, color| Line { label: label.into(), points, color, dashed: false };
+    let panel = |title: &str, y_label: &str, lines: Vec<Line>| Panel {
         title: title.into(),
         x_label: "time [s]".into(),
         y_label: y_label.into(),
         x: x.clone(),
-        y: plot::padded(points.iter().map(|p| p.1)),
-        lines: vec![Line { label: String::new(), points, color, dashed: false }],
+        y: plot::padded(lines.iter().flat_map(|l| l.points.iter().map(|p| p.1))),
+        legend: (lines.len() > 1).then_some(plot::SeriesLabelPosition::UpperRight),
+        lines,
         markers: Vec::new(),
-        legend: None,
         log_y: false,
     };
-    plot::draw(&top, &panel("Tip deflection w(L, t)", "tip deflection [mm]", tip, PALETTE[0]), 18)?;
-    let strain_panel = panel("Root strain, bottom fibre (tension +)", "root strain [µε]", strain, PALETTE[1]);
-    plot::draw(&bottom, &strain_panel, 18)?;
+    let strains = vec![
+        line("vertical, bottom fibre", series(&trace.root_strain, 1e6), PALETTE[1]),
+        line("lateral, −y fibre", series(named("root.strain_lat"), 1e6), PALETTE[2]),
+        line("peak round the section", series(named("root.strain_max"), 1e6), PALETTE[7]),
+    ];
+    let contents = [
+        panel("Vertical tip deflection w(L, t)", "w tip [mm]", vec![line("", series(&trace.tip_w, 1e3), PALETTE[0])]),
+        panel("Lateral tip deflection v(L, t)", "v tip [mm]", vec![line("", series(named("tip.v"), 1e3), PALETTE[2])]),
+        panel("Tip twist φ(L, t)", "φ tip [mrad]", vec![line("", series(named("tip.phi"), 1e3), PALETTE[4])]),
+        panel("Root bending strain (tension +)", "root strain [µε]", strains),
+    ];
+    for (area, p) in panels.iter().zip(&contents) {
+        plot::draw(area, p, 16)?;
+    }
     plot::save(&root, path)
 }
 
