@@ -191,16 +191,16 @@ fn write_csv(trace: &Trace, path: &Path) -> Result<()> {
     w.flush().with_context(|| format!("writing {}", path.display()))
 }
 
-/// Four panels: the vertical, lateral and torsional tip responses, and the root strains.
+/// The tip responses of the families that moved — vertical, lateral,
+/// torsional — and the root strains, one panel each.
 fn plot_trace(trace: &Trace, title: &str, path: &Path) -> Result<()> {
-    let root = plot::canvas(path, (1400, 1500))?;
-    let root = root.titled(title, ("sans-serif", 28)).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let panels = root.split_evenly((4, 1));
+    let named = |name: &str| trace.series(name).unwrap_or(&[]);
+    let moved = |name: &str| named(name).iter().any(|v| *v != 0.0);
+    let (lateral, torsion) = (moved("tip.v"), moved("tip.phi"));
     let x = 0.0..*trace.time.last().unwrap_or(&1.0);
     let series = |values: &[f64], scale: f64| -> Vec<(f64, f64)> {
         trace.time.iter().zip(values).map(|(&t, &v)| (t, scale * v)).collect()
     };
-    let named = |name: &str| trace.series(name).unwrap_or(&[]);
     let line = |label: &str, points, color| Line { label: label.into(), points, color, dashed: false };
     let panel = |title: &str, y_label: &str, lines: Vec<Line>| Panel {
         title: title.into(),
@@ -213,19 +213,35 @@ fn plot_trace(trace: &Trace, title: &str, path: &Path) -> Result<()> {
         markers: Vec::new(),
         log_y: false,
     };
-    let strains = vec![
-        line("vertical, bottom fibre", series(&trace.root_strain, 1e6), PALETTE[1]),
-        line("lateral, −y fibre", series(named("root.strain_lat"), 1e6), PALETTE[2]),
-        line("peak round the section", series(named("root.strain_max"), 1e6), PALETTE[7]),
-    ];
-    let contents = [
-        panel("Vertical tip deflection w(L, t)", "w tip [mm]", vec![line("", series(&trace.tip_w, 1e3), PALETTE[0])]),
-        panel("Lateral tip deflection v(L, t)", "v tip [mm]", vec![line("", series(named("tip.v"), 1e3), PALETTE[2])]),
-        panel("Tip twist φ(L, t)", "φ tip [mrad]", vec![line("", series(named("tip.phi"), 1e3), PALETTE[4])]),
-        panel("Root bending strain (tension +)", "root strain [µε]", strains),
-    ];
-    for (area, p) in panels.iter().zip(&contents) {
-        plot::draw(area, p, 16)?;
+    let mut panels = vec![panel(
+        "Tip deflection w(L, t)",
+        "tip deflection [mm]",
+        vec![line("", series(&trace.tip_w, 1e3), PALETTE[0])],
+    )];
+    if lateral {
+        panels.push(panel(
+            "Lateral tip deflection v(L, t)",
+            "v tip [mm]",
+            vec![line("", series(named("tip.v"), 1e3), PALETTE[2])],
+        ));
+    }
+    if torsion {
+        panels.push(panel(
+            "Tip twist φ(L, t)",
+            "φ tip [mrad]",
+            vec![line("", series(named("tip.phi"), 1e3), PALETTE[4])],
+        ));
+    }
+    let mut strains = vec![line("vertical, bottom fibre", series(&trace.root_strain, 1e6), PALETTE[1])];
+    if lateral {
+        strains.push(line("lateral, −y fibre", series(named("root.strain_lat"), 1e6), PALETTE[2]));
+        strains.push(line("peak round the section", series(named("root.strain_max"), 1e6), PALETTE[7]));
+    }
+    panels.push(panel("Root bending strain (tension +)", "root strain [µε]", strains));
+    let root = plot::canvas(path, (1400, 120 + 440 * panels.len() as u32))?;
+    let root = root.titled(title, ("sans-serif", 28)).map_err(|e| anyhow::anyhow!("{e}"))?;
+    for (area, p) in root.split_evenly((panels.len(), 1)).iter().zip(&panels) {
+        plot::draw(area, p, 18)?;
     }
     plot::save(&root, path)
 }
