@@ -478,9 +478,14 @@ fn cancel_step_and_status_queries() {
     assert_eq!(unsafe { fmi2GetRealStatus(fmu.c, 0, &mut t) }, ERROR);
     assert_eq!(fmu.step(0.0, 0.25), OK);
     assert_eq!(fmu.time(), 0.25);
+    // The first derivative of tip.w is tip.w_dot; order 3 and inputs are refused by name.
     let mut out = 0.0;
-    assert_eq!(unsafe { fmi2GetRealOutputDerivatives(fmu.c, &vr("tip.w"), 1, &1, &mut out) }, ERROR);
-    fmu.logged(&["fmi2GetRealOutputDerivatives", "not supported"]);
+    assert_eq!(unsafe { fmi2GetRealOutputDerivatives(fmu.c, &vr("tip.w"), 1, &1, &mut out) }, OK);
+    assert_eq!(out, fmu.reals(&["tip.w_dot"])[0]);
+    assert_eq!(unsafe { fmi2GetRealOutputDerivatives(fmu.c, &vr("tip.w"), 1, &3, &mut out) }, ERROR);
+    fmu.logged(&["fmi2GetRealOutputDerivatives", "derivative order 3 of tip.w"]);
+    assert_eq!(unsafe { fmi2GetRealOutputDerivatives(fmu.c, &vr("F_z"), 1, &1, &mut out) }, ERROR);
+    fmu.logged(&["fmi2GetRealOutputDerivatives", "F_z is not an output"]);
 }
 
 #[test]

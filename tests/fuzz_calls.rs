@@ -522,7 +522,8 @@ impl<'a> Harness<'a> {
             Op::InputDerivatives(triples) => {
                 triples.iter().all(|(v, order, rate)| is_input(v.vr()) && *order == 1 && rate.is_finite())
             }
-            Op::OutputDerivatives | Op::CancelStep => false,
+            Op::OutputDerivatives => true,
+            Op::CancelStep => false,
             Op::DoStep(t, h) => *h > 0.0 && h.is_finite() && on_time(self.time_of(*t), m.time),
             Op::Status(f, kind) => match f {
                 0 => *kind == 0,

@@ -1175,9 +1175,12 @@ fn step_probes(p: &mut Vec<Probe>) {
         )?;
         inst.refused(
             "fmi2GetRealOutputDerivatives",
-            unsafe { (api.fmi2GetRealOutputDerivatives)(inst.c, &inst.vr("tip.w"), 1, &1, &mut x) },
-            &["not supported"],
+            unsafe { (api.fmi2GetRealOutputDerivatives)(inst.c, &inst.vr("tip.w"), 1, &3, &mut x) },
+            &["derivative order 3 of tip.w unsupported"],
         )?;
+        inst.ok("fmi2GetRealOutputDerivatives(tip.w, 1)", unsafe {
+            (api.fmi2GetRealOutputDerivatives)(inst.c, &inst.vr("tip.w"), 1, &1, &mut x)
+        })?;
         inst.ok("fmi2GetStatus(DoStepStatus)", unsafe { (api.fmi2GetStatus)(inst.c, 0, &mut i) })?;
         check(i == OK, format!("DoStepStatus {i}"))?;
         inst.ok("fmi2GetBooleanStatus(Terminated)", unsafe { (api.fmi2GetBooleanStatus)(inst.c, 3, &mut i) })?;

@@ -556,12 +556,20 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
-    _vr: *const u32,
-    _n: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const u32,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded(c, Call::GetRealOutputDerivatives, |_| refuse("not supported: maxOutputDerivativeOrder is 0"))
+    guarded(c, Call::GetRealOutputDerivatives, |inst| {
+        if !inst.model().has_inputs {
+            return refuse("not supported: maxOutputDerivativeOrder is 0");
+        }
+        // SAFETY: FMI passes `n` value references, `n` orders and `n` writable values.
+        let (vrs, orders, out) =
+            unsafe { (slice(vr, n, "vr")?, slice(order, n, "order")?, slice_mut(value, n, "value")?) };
+        inst.output_derivatives(vrs, orders, out)
+    })
 }
 
 #[no_mangle]

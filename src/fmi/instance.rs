@@ -383,6 +383,32 @@ impl Instance {
         Ok(())
     }
 
+    /// fmi2GetRealOutputDerivatives: exact derivatives of order 1 or 2 of the
+    /// outputs at the end of the step, with the input rates now held.
+    pub fn output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> Outcome {
+        let sim = self.sim.as_ref().expect("step mode has a simulation");
+        for ((vr, order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
+            let var = self.variable(*vr, Kind::Real)?;
+            let Role::Output(output) = var.role else {
+                return refuse(format!("{} is not an output: no output derivative", var.name));
+            };
+            if !(1..=2).contains(order) {
+                return refuse(format!(
+                    "derivative order {order} of {} unsupported: maxOutputDerivativeOrder is 2",
+                    var.name
+                ));
+            }
+            let Some(d) = readout::output_derivative(sim, output, *order as u32) else {
+                return refuse(format!("{} offers no derivatives", var.name));
+            };
+            if !d.is_finite() {
+                return refuse(format!("derivative of {} = {d}: the model overflowed", var.name));
+            }
+            *slot = d;
+        }
+        Ok(())
+    }
+
     pub fn do_step(&mut self, time: f64, h: f64) -> Outcome {
         let sim = self.sim.as_mut().expect("step mode has a simulation");
         let now = sim.time();

@@ -36,6 +36,39 @@ pub fn output(sim: &Simulation, output: Output) -> f64 {
     }
 }
 
+/// The `order`-th time derivative (1 or 2) of an output now, exact: the
+/// outputs are linear in the modal state, the loads and the rotor forcing,
+/// and the peak strain is differentiated by the chain rule. None for
+/// RotorLoad's outputs, which do not offer derivatives.
+pub fn output_derivative(sim: &Simulation, output: Output, order: u32) -> Option<f64> {
+    let rates: Vec<Simulation> = (0..=order).map(|k| sim.derivative(k)).collect();
+    let norm = |strain: &dyn Fn(&Simulation, Plane) -> f64| {
+        let [a, b] = [Plane::Vertical, Plane::Lateral].map(|p| rates.iter().map(|s| strain(s, p)).collect::<Vec<_>>());
+        norm_derivative(&a, &b, order)
+    };
+    match output {
+        Output::RotorTotal | Output::RotorStrip(_) | Output::TailThrust | Output::TailTorque => None,
+        Output::RootStrainMax => Some(norm(&|s, p| s.family(p).root_loads().strain)),
+        Output::GaugeStrainMax(k) => Some(norm(&|s, p| s.family(p).gauge_strain(k))),
+        linear => Some(self::output(&rates[order as usize], linear)),
+    }
+}
+
+/// d^order/dt^order of √(a² + b²) from the derivatives a[k], b[k], k ≤ order.
+fn norm_derivative(a: &[f64], b: &[f64], order: u32) -> f64 {
+    let n = a[0].hypot(b[0]);
+    if n == 0.0 {
+        // No derivative at the origin: the one-sided rate √(ȧ² + ḃ²) for the first
+        // order; for the second, √(ä² + b̈²), exact where ȧ = ḃ = 0 as well.
+        return a[order as usize].hypot(b[order as usize]);
+    }
+    let first = (a[0] * a[1] + b[0] * b[1]) / n;
+    match order {
+        1 => first,
+        _ => (a[1] * a[1] + a[0] * a[2] + b[1] * b[1] + b[0] * b[2] - first * first) / n,
+    }
+}
+
 /// The value of a calculated parameter.
 pub fn derived(boom: &Boom, derived: Derived) -> f64 {
     let sec = &boom.section;

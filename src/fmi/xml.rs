@@ -117,7 +117,7 @@ fn write(model: &Model, guid: &str) -> String {
             ("needsExecutionTool", "false"),
             ("canHandleVariableCommunicationStepSize", "true"),
             ("canInterpolateInputs", flag(model.has_inputs)),
-            ("maxOutputDerivativeOrder", "0"),
+            ("maxOutputDerivativeOrder", if model.has_inputs { "2" } else { "0" }),
             ("canRunAsynchronuously", "false"),
             ("canBeInstantiatedOnlyOncePerProcess", "false"),
             ("canNotUseMemoryManagementFunctions", "true"),

@@ -337,6 +337,29 @@ impl Family {
         self.stale.set(true);
     }
 
+    /// The family as its own time derivative: state (q̇, q̈), the loads'
+    /// rates as loads (held rates: their own rates are zero), the rotor's
+    /// phasors differentiated. Every output is linear in the state, the loads
+    /// and the rotor forcing, so each output read of it is that output's
+    /// exact time derivative now; applied twice, the second derivative.
+    pub fn derivative(&self) -> Family {
+        let mut d = self.clone();
+        d.state.q = self.state.q_dot.clone();
+        d.state.q_dot = self.now().accel.clone();
+        d.state.loads = self.state.rates;
+        d.state.rates = Loads::default();
+        d.force = self.force_rate.clone();
+        d.force_rate = ModalLoad::new(self.basis.modes.len());
+        d.ramping = false;
+        // d/dt e^{i(mNΩt + θ)} = i mNΩ e^{i(...)}: the mean (m = 0) drops out.
+        for (z, h) in d.phasors.iter_mut().zip(&self.rotor.harmonics) {
+            *z *= Complex64::new(0.0, h.frequency);
+        }
+        d.update_strip_resultant();
+        d.stale.set(true);
+        d
+    }
+
     /// q̈_n from the equation of motion, now.
     pub fn modal_acceleration(&self, n: usize) -> f64 {
         self.now().accel[n]
@@ -344,7 +367,9 @@ impl Family {
 
     /// Σ_n c_n(mode) · s_n for a per-mode weight and a per-mode signal.
     fn modal_sum(&self, weight: impl Fn(&Mode) -> f64, signal: impl Fn(usize) -> f64) -> f64 {
-        self.basis.modes.iter().enumerate().map(|(n, m)| weight(m) * signal(n)).sum()
+        // A float sum starts from −0, and a negative weight times q = 0 is −0 too:
+        // adding +0 turns an unloaded boom's −0 into 0 and changes nothing else.
+        self.basis.modes.iter().enumerate().map(|(n, m)| weight(m) * signal(n)).sum::<f64>() + 0.0
     }
 
     /// Tip deflection (twist in torsion), relative to the moving root [m, rad].

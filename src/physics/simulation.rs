@@ -118,6 +118,16 @@ impl Simulation {
         Ok(())
     }
 
+    /// The boom as its `order`-th time derivative (see [`Family::derivative`]):
+    /// its outputs are the outputs' exact time derivatives now.
+    pub fn derivative(&self, order: u32) -> Simulation {
+        let mut d = self.clone();
+        for _ in 0..order {
+            d.families = d.families.each_ref().map(Family::derivative);
+        }
+        d
+    }
+
     /// Advances every family by `h` > 0 exactly (an idle one costs nothing).
     pub fn step(&mut self, h: f64) {
         for family in &mut self.families {
