@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TailBoom" guid="{da9fab70-461d-86c7-4a84-99f77e58773c}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli cantilever (Batrakov et al. 2017), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TailBoom" guid="{48d63878-c1bb-7196-c3ec-2c0d70c05328}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli cantilever (Batrakov et al. 2017), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TailBoom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <ModelExchange modelIdentifier="TailBoom" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -805,90 +806,482 @@
     <ScalarVariable name="f_tor[10]" valueReference="238" description="Natural frequency of torsion mode 10" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
+    <ScalarVariable name="q_dot[1]" valueReference="239" description="Continuous state (Model Exchange): rate of the modal coordinate of vertical mode 1 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot[2]" valueReference="240" description="Continuous state (Model Exchange): rate of the modal coordinate of vertical mode 2 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot[3]" valueReference="241" description="Continuous state (Model Exchange): rate of the modal coordinate of vertical mode 3 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot[4]" valueReference="242" description="Continuous state (Model Exchange): rate of the modal coordinate of vertical mode 4 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot[5]" valueReference="243" description="Continuous state (Model Exchange): rate of the modal coordinate of vertical mode 5 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot[6]" valueReference="244" description="Continuous state (Model Exchange): rate of the modal coordinate of vertical mode 6 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot[7]" valueReference="245" description="Continuous state (Model Exchange): rate of the modal coordinate of vertical mode 7 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot[8]" valueReference="246" description="Continuous state (Model Exchange): rate of the modal coordinate of vertical mode 8 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot[9]" valueReference="247" description="Continuous state (Model Exchange): rate of the modal coordinate of vertical mode 9 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_dot[10]" valueReference="248" description="Continuous state (Model Exchange): rate of the modal coordinate of vertical mode 10 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat[1]" valueReference="249" description="Continuous state (Model Exchange): modal coordinate of lateral mode 1 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat[2]" valueReference="250" description="Continuous state (Model Exchange): modal coordinate of lateral mode 2 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat[3]" valueReference="251" description="Continuous state (Model Exchange): modal coordinate of lateral mode 3 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat[4]" valueReference="252" description="Continuous state (Model Exchange): modal coordinate of lateral mode 4 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat[5]" valueReference="253" description="Continuous state (Model Exchange): modal coordinate of lateral mode 5 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat[6]" valueReference="254" description="Continuous state (Model Exchange): modal coordinate of lateral mode 6 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat[7]" valueReference="255" description="Continuous state (Model Exchange): modal coordinate of lateral mode 7 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat[8]" valueReference="256" description="Continuous state (Model Exchange): modal coordinate of lateral mode 8 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat[9]" valueReference="257" description="Continuous state (Model Exchange): modal coordinate of lateral mode 9 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat[10]" valueReference="258" description="Continuous state (Model Exchange): modal coordinate of lateral mode 10 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat_dot[1]" valueReference="259" description="Continuous state (Model Exchange): rate of the modal coordinate of lateral mode 1 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat_dot[2]" valueReference="260" description="Continuous state (Model Exchange): rate of the modal coordinate of lateral mode 2 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat_dot[3]" valueReference="261" description="Continuous state (Model Exchange): rate of the modal coordinate of lateral mode 3 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat_dot[4]" valueReference="262" description="Continuous state (Model Exchange): rate of the modal coordinate of lateral mode 4 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat_dot[5]" valueReference="263" description="Continuous state (Model Exchange): rate of the modal coordinate of lateral mode 5 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat_dot[6]" valueReference="264" description="Continuous state (Model Exchange): rate of the modal coordinate of lateral mode 6 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat_dot[7]" valueReference="265" description="Continuous state (Model Exchange): rate of the modal coordinate of lateral mode 7 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat_dot[8]" valueReference="266" description="Continuous state (Model Exchange): rate of the modal coordinate of lateral mode 8 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat_dot[9]" valueReference="267" description="Continuous state (Model Exchange): rate of the modal coordinate of lateral mode 9 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_lat_dot[10]" valueReference="268" description="Continuous state (Model Exchange): rate of the modal coordinate of lateral mode 10 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor[1]" valueReference="269" description="Continuous state (Model Exchange): modal coordinate of torsion mode 1 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor[2]" valueReference="270" description="Continuous state (Model Exchange): modal coordinate of torsion mode 2 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor[3]" valueReference="271" description="Continuous state (Model Exchange): modal coordinate of torsion mode 3 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor[4]" valueReference="272" description="Continuous state (Model Exchange): modal coordinate of torsion mode 4 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor[5]" valueReference="273" description="Continuous state (Model Exchange): modal coordinate of torsion mode 5 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor[6]" valueReference="274" description="Continuous state (Model Exchange): modal coordinate of torsion mode 6 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor[7]" valueReference="275" description="Continuous state (Model Exchange): modal coordinate of torsion mode 7 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor[8]" valueReference="276" description="Continuous state (Model Exchange): modal coordinate of torsion mode 8 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor[9]" valueReference="277" description="Continuous state (Model Exchange): modal coordinate of torsion mode 9 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor[10]" valueReference="278" description="Continuous state (Model Exchange): modal coordinate of torsion mode 10 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor_dot[1]" valueReference="279" description="Continuous state (Model Exchange): rate of the modal coordinate of torsion mode 1 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor_dot[2]" valueReference="280" description="Continuous state (Model Exchange): rate of the modal coordinate of torsion mode 2 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor_dot[3]" valueReference="281" description="Continuous state (Model Exchange): rate of the modal coordinate of torsion mode 3 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor_dot[4]" valueReference="282" description="Continuous state (Model Exchange): rate of the modal coordinate of torsion mode 4 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor_dot[5]" valueReference="283" description="Continuous state (Model Exchange): rate of the modal coordinate of torsion mode 5 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor_dot[6]" valueReference="284" description="Continuous state (Model Exchange): rate of the modal coordinate of torsion mode 6 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor_dot[7]" valueReference="285" description="Continuous state (Model Exchange): rate of the modal coordinate of torsion mode 7 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor_dot[8]" valueReference="286" description="Continuous state (Model Exchange): rate of the modal coordinate of torsion mode 8 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor_dot[9]" valueReference="287" description="Continuous state (Model Exchange): rate of the modal coordinate of torsion mode 9 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_tor_dot[10]" valueReference="288" description="Continuous state (Model Exchange): rate of the modal coordinate of torsion mode 10 (0 beyond the modes kept)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[1])" valueReference="289" description="Time derivative of q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="55"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[2])" valueReference="290" description="Time derivative of q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="56"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[3])" valueReference="291" description="Time derivative of q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="57"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[4])" valueReference="292" description="Time derivative of q[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="58"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[5])" valueReference="293" description="Time derivative of q[5]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="59"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[6])" valueReference="294" description="Time derivative of q[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[7])" valueReference="295" description="Time derivative of q[7]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="61"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[8])" valueReference="296" description="Time derivative of q[8]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="62"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[9])" valueReference="297" description="Time derivative of q[9]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="63"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q[10])" valueReference="298" description="Time derivative of q[10]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="64"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_dot[1])" valueReference="299" description="Time derivative of q_dot[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="240"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_dot[2])" valueReference="300" description="Time derivative of q_dot[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="241"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_dot[3])" valueReference="301" description="Time derivative of q_dot[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="242"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_dot[4])" valueReference="302" description="Time derivative of q_dot[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="243"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_dot[5])" valueReference="303" description="Time derivative of q_dot[5]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="244"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_dot[6])" valueReference="304" description="Time derivative of q_dot[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="245"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_dot[7])" valueReference="305" description="Time derivative of q_dot[7]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="246"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_dot[8])" valueReference="306" description="Time derivative of q_dot[8]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="247"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_dot[9])" valueReference="307" description="Time derivative of q_dot[9]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="248"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_dot[10])" valueReference="308" description="Time derivative of q_dot[10]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="249"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat[1])" valueReference="309" description="Time derivative of q_lat[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="250"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat[2])" valueReference="310" description="Time derivative of q_lat[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="251"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat[3])" valueReference="311" description="Time derivative of q_lat[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="252"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat[4])" valueReference="312" description="Time derivative of q_lat[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="253"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat[5])" valueReference="313" description="Time derivative of q_lat[5]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="254"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat[6])" valueReference="314" description="Time derivative of q_lat[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="255"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat[7])" valueReference="315" description="Time derivative of q_lat[7]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="256"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat[8])" valueReference="316" description="Time derivative of q_lat[8]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="257"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat[9])" valueReference="317" description="Time derivative of q_lat[9]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="258"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat[10])" valueReference="318" description="Time derivative of q_lat[10]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="259"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat_dot[1])" valueReference="319" description="Time derivative of q_lat_dot[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="260"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat_dot[2])" valueReference="320" description="Time derivative of q_lat_dot[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="261"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat_dot[3])" valueReference="321" description="Time derivative of q_lat_dot[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="262"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat_dot[4])" valueReference="322" description="Time derivative of q_lat_dot[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="263"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat_dot[5])" valueReference="323" description="Time derivative of q_lat_dot[5]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="264"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat_dot[6])" valueReference="324" description="Time derivative of q_lat_dot[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="265"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat_dot[7])" valueReference="325" description="Time derivative of q_lat_dot[7]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="266"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat_dot[8])" valueReference="326" description="Time derivative of q_lat_dot[8]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="267"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat_dot[9])" valueReference="327" description="Time derivative of q_lat_dot[9]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="268"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_lat_dot[10])" valueReference="328" description="Time derivative of q_lat_dot[10]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="269"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor[1])" valueReference="329" description="Time derivative of q_tor[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="270"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor[2])" valueReference="330" description="Time derivative of q_tor[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="271"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor[3])" valueReference="331" description="Time derivative of q_tor[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="272"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor[4])" valueReference="332" description="Time derivative of q_tor[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="273"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor[5])" valueReference="333" description="Time derivative of q_tor[5]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="274"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor[6])" valueReference="334" description="Time derivative of q_tor[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="275"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor[7])" valueReference="335" description="Time derivative of q_tor[7]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="276"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor[8])" valueReference="336" description="Time derivative of q_tor[8]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="277"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor[9])" valueReference="337" description="Time derivative of q_tor[9]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="278"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor[10])" valueReference="338" description="Time derivative of q_tor[10]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="279"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor_dot[1])" valueReference="339" description="Time derivative of q_tor_dot[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="280"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor_dot[2])" valueReference="340" description="Time derivative of q_tor_dot[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="281"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor_dot[3])" valueReference="341" description="Time derivative of q_tor_dot[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="282"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor_dot[4])" valueReference="342" description="Time derivative of q_tor_dot[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="283"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor_dot[5])" valueReference="343" description="Time derivative of q_tor_dot[5]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="284"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor_dot[6])" valueReference="344" description="Time derivative of q_tor_dot[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="285"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor_dot[7])" valueReference="345" description="Time derivative of q_tor_dot[7]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="286"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor_dot[8])" valueReference="346" description="Time derivative of q_tor_dot[8]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="287"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor_dot[9])" valueReference="347" description="Time derivative of q_tor_dot[9]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="288"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_tor_dot[10])" valueReference="348" description="Time derivative of q_tor_dot[10]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="289"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="51" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="52" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="53" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="121" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="122" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="123" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="124" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="125" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="126" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="127" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="128" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120"/>
-      <Unknown index="184" dependencies=""/>
-      <Unknown index="185" dependencies=""/>
-      <Unknown index="186" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
-      <Unknown index="187" dependencies=""/>
-      <Unknown index="188" dependencies=""/>
-      <Unknown index="189" dependencies=""/>
-      <Unknown index="190" dependencies=""/>
-      <Unknown index="191" dependencies=""/>
-      <Unknown index="192" dependencies=""/>
-      <Unknown index="193" dependencies=""/>
-      <Unknown index="194" dependencies=""/>
-      <Unknown index="195" dependencies=""/>
-      <Unknown index="196" dependencies=""/>
-      <Unknown index="197" dependencies=""/>
-      <Unknown index="198" dependencies=""/>
-      <Unknown index="199" dependencies=""/>
-      <Unknown index="200" dependencies=""/>
-      <Unknown index="201" dependencies=""/>
-      <Unknown index="202" dependencies=""/>
-      <Unknown index="203" dependencies=""/>
-      <Unknown index="204" dependencies=""/>
-      <Unknown index="205" dependencies=""/>
-      <Unknown index="206" dependencies=""/>
-      <Unknown index="207" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
-      <Unknown index="208" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
-      <Unknown index="209" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
-      <Unknown index="210" dependencies=""/>
-      <Unknown index="211" dependencies=""/>
-      <Unknown index="212" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
-      <Unknown index="213" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
-      <Unknown index="214" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
-      <Unknown index="215" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
-      <Unknown index="216" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
-      <Unknown index="217" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
-      <Unknown index="218" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="48" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="49" dependencies="240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="50" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="51" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="52" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="53" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="54" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="55" dependencies="55"/>
+      <Unknown index="56" dependencies="56"/>
+      <Unknown index="57" dependencies="57"/>
+      <Unknown index="58" dependencies="58"/>
+      <Unknown index="59" dependencies="59"/>
+      <Unknown index="60" dependencies="60"/>
+      <Unknown index="61" dependencies="61"/>
+      <Unknown index="62" dependencies="62"/>
+      <Unknown index="63" dependencies="63"/>
+      <Unknown index="64" dependencies="64"/>
+      <Unknown index="65" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="66" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="67" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="68" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="69" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="70" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="71" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="72" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="73" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="74" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="75" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="76" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="77" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="78" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="79" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="80" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="81" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="82" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="83" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="84" dependencies="55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="121" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="122" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="123" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="124" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="125" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="126" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="127" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="128" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 240 241 242 243 244 245 246 247 248 249"/>
+      <Unknown index="184" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="185" dependencies="260 261 262 263 264 265 266 267 268 269"/>
+      <Unknown index="186" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269"/>
+      <Unknown index="187" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="188" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="189" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="190" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="191" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="192" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="193" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="194" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="195" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="196" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="197" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="198" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="199" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="200" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="201" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="202" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="203" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="204" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="205" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="206" dependencies="250 251 252 253 254 255 256 257 258 259"/>
+      <Unknown index="207" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269"/>
+      <Unknown index="208" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269"/>
+      <Unknown index="209" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269"/>
+      <Unknown index="210" dependencies="270 271 272 273 274 275 276 277 278 279"/>
+      <Unknown index="211" dependencies="280 281 282 283 284 285 286 287 288 289"/>
+      <Unknown index="212" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289"/>
+      <Unknown index="213" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289"/>
+      <Unknown index="214" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269"/>
+      <Unknown index="215" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269"/>
+      <Unknown index="216" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269"/>
+      <Unknown index="217" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269"/>
+      <Unknown index="218" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 56 57 58 59 60 61 62 63 64 119 120 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="290" dependencies="240"/>
+      <Unknown index="291" dependencies="241"/>
+      <Unknown index="292" dependencies="242"/>
+      <Unknown index="293" dependencies="243"/>
+      <Unknown index="294" dependencies="244"/>
+      <Unknown index="295" dependencies="245"/>
+      <Unknown index="296" dependencies="246"/>
+      <Unknown index="297" dependencies="247"/>
+      <Unknown index="298" dependencies="248"/>
+      <Unknown index="299" dependencies="249"/>
+      <Unknown index="300" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55 119 120 240"/>
+      <Unknown index="301" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 56 119 120 241"/>
+      <Unknown index="302" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 57 119 120 242"/>
+      <Unknown index="303" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 58 119 120 243"/>
+      <Unknown index="304" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 59 119 120 244"/>
+      <Unknown index="305" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 60 119 120 245"/>
+      <Unknown index="306" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 61 119 120 246"/>
+      <Unknown index="307" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 62 119 120 247"/>
+      <Unknown index="308" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 63 119 120 248"/>
+      <Unknown index="309" dependencies="26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 64 119 120 249"/>
+      <Unknown index="310" dependencies="260"/>
+      <Unknown index="311" dependencies="261"/>
+      <Unknown index="312" dependencies="262"/>
+      <Unknown index="313" dependencies="263"/>
+      <Unknown index="314" dependencies="264"/>
+      <Unknown index="315" dependencies="265"/>
+      <Unknown index="316" dependencies="266"/>
+      <Unknown index="317" dependencies="267"/>
+      <Unknown index="318" dependencies="268"/>
+      <Unknown index="319" dependencies="269"/>
+      <Unknown index="320" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 250 260"/>
+      <Unknown index="321" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 251 261"/>
+      <Unknown index="322" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 252 262"/>
+      <Unknown index="323" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 253 263"/>
+      <Unknown index="324" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 254 264"/>
+      <Unknown index="325" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 255 265"/>
+      <Unknown index="326" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 256 266"/>
+      <Unknown index="327" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 257 267"/>
+      <Unknown index="328" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 258 268"/>
+      <Unknown index="329" dependencies="138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 259 269"/>
+      <Unknown index="330" dependencies="280"/>
+      <Unknown index="331" dependencies="281"/>
+      <Unknown index="332" dependencies="282"/>
+      <Unknown index="333" dependencies="283"/>
+      <Unknown index="334" dependencies="284"/>
+      <Unknown index="335" dependencies="285"/>
+      <Unknown index="336" dependencies="286"/>
+      <Unknown index="337" dependencies="287"/>
+      <Unknown index="338" dependencies="288"/>
+      <Unknown index="339" dependencies="289"/>
+      <Unknown index="340" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 270 280"/>
+      <Unknown index="341" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 271 281"/>
+      <Unknown index="342" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 272 282"/>
+      <Unknown index="343" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 273 283"/>
+      <Unknown index="344" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 274 284"/>
+      <Unknown index="345" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 275 285"/>
+      <Unknown index="346" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 276 286"/>
+      <Unknown index="347" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 277 287"/>
+      <Unknown index="348" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 278 288"/>
+      <Unknown index="349" dependencies="162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 279 289"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
@@ -1008,6 +1401,116 @@
       <Unknown index="237" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
       <Unknown index="238" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
       <Unknown index="239" dependencies="1 2 3 4 5 6 7 8 10 11 12 101 103 106 109 112 130 131 132 133 134 135 137"/>
+      <Unknown index="240" dependencies=""/>
+      <Unknown index="241" dependencies=""/>
+      <Unknown index="242" dependencies=""/>
+      <Unknown index="243" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
+      <Unknown index="246" dependencies=""/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
+      <Unknown index="249" dependencies=""/>
+      <Unknown index="250" dependencies=""/>
+      <Unknown index="251" dependencies=""/>
+      <Unknown index="252" dependencies=""/>
+      <Unknown index="253" dependencies=""/>
+      <Unknown index="254" dependencies=""/>
+      <Unknown index="255" dependencies=""/>
+      <Unknown index="256" dependencies=""/>
+      <Unknown index="257" dependencies=""/>
+      <Unknown index="258" dependencies=""/>
+      <Unknown index="259" dependencies=""/>
+      <Unknown index="260" dependencies=""/>
+      <Unknown index="261" dependencies=""/>
+      <Unknown index="262" dependencies=""/>
+      <Unknown index="263" dependencies=""/>
+      <Unknown index="264" dependencies=""/>
+      <Unknown index="265" dependencies=""/>
+      <Unknown index="266" dependencies=""/>
+      <Unknown index="267" dependencies=""/>
+      <Unknown index="268" dependencies=""/>
+      <Unknown index="269" dependencies=""/>
+      <Unknown index="270" dependencies=""/>
+      <Unknown index="271" dependencies=""/>
+      <Unknown index="272" dependencies=""/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
+      <Unknown index="275" dependencies=""/>
+      <Unknown index="276" dependencies=""/>
+      <Unknown index="277" dependencies=""/>
+      <Unknown index="278" dependencies=""/>
+      <Unknown index="279" dependencies=""/>
+      <Unknown index="280" dependencies=""/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies=""/>
+      <Unknown index="283" dependencies=""/>
+      <Unknown index="284" dependencies=""/>
+      <Unknown index="285" dependencies=""/>
+      <Unknown index="286" dependencies=""/>
+      <Unknown index="287" dependencies=""/>
+      <Unknown index="288" dependencies=""/>
+      <Unknown index="289" dependencies=""/>
+      <Unknown index="290" dependencies=""/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies=""/>
+      <Unknown index="293" dependencies=""/>
+      <Unknown index="294" dependencies=""/>
+      <Unknown index="295" dependencies=""/>
+      <Unknown index="296" dependencies=""/>
+      <Unknown index="297" dependencies=""/>
+      <Unknown index="298" dependencies=""/>
+      <Unknown index="299" dependencies=""/>
+      <Unknown index="300" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="301" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="302" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="303" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="304" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="305" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="306" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="307" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="308" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="309" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="321" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="322" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="323" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="324" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="325" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="326" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="327" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="328" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="329" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 102 103 104 105 106 107 108 109 110 111 112 113 115 116 117 118 136 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161"/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies=""/>
+      <Unknown index="333" dependencies=""/>
+      <Unknown index="334" dependencies=""/>
+      <Unknown index="335" dependencies=""/>
+      <Unknown index="336" dependencies=""/>
+      <Unknown index="337" dependencies=""/>
+      <Unknown index="338" dependencies=""/>
+      <Unknown index="339" dependencies=""/>
+      <Unknown index="340" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="341" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="342" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="343" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="344" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="345" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="346" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="347" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="348" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="349" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 18 101 103 106 109 112 130 131 132 133 134 135 137 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

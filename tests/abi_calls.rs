@@ -311,11 +311,15 @@ fn null_instance_name_is_refused_with_a_log_line() {
 }
 
 #[test]
-fn model_exchange_is_refused_with_a_log_line() {
+fn model_exchange_is_refused_by_rotor_load_and_another_type_by_both() {
     let guid = guid_c();
     let c = instantiate_raw(c"as-model-exchange".as_ptr(), MODEL_EXCHANGE, guid.as_ptr(), callbacks());
+    assert!(!c.is_null(), "TailBoom serves Model Exchange too");
+    unsafe { fmi2FreeInstance(c) };
+    let rotor = std::ffi::CString::new(tailboom::fmi::model::ROTOR_LOAD.guid()).unwrap();
+    let c = instantiate_raw(c"rotor-as-model-exchange".as_ptr(), MODEL_EXCHANGE, rotor.as_ptr(), callbacks());
     assert!(c.is_null());
-    assert_logged("as-model-exchange", &["fmi2Instantiate", "fmuType 0", "Co-Simulation"]);
+    assert_logged("rotor-as-model-exchange", &["fmi2Instantiate", "fmuType 0", "RotorLoad", "Co-Simulation"]);
     let c = instantiate_raw(c"as-type-7".as_ptr(), 7, guid.as_ptr(), callbacks());
     assert!(c.is_null());
     assert_logged("as-type-7", &["fmuType 7"]);

@@ -326,6 +326,11 @@ fn is_input(vr: u32) -> bool {
     matches!(role(vr), Some(Role::Input(_)))
 }
 
+/// A continuous state (Model Exchange): q[n] and the other modal states.
+fn is_state(vr: u32) -> bool {
+    matches!(role(vr), Some(Role::State(_) | Role::Output(tailboom::fmi::variables::Output::Modal(_))))
+}
+
 fn is_output(vr: u32) -> bool {
     matches!(role(vr), Some(Role::Output(_)))
 }
@@ -515,7 +520,7 @@ impl<'a> Harness<'a> {
             Op::Serialize(s, short) => self.slots[*s].1.is_some() && !short,
             Op::Deserialize(_, blob) => matches!(blob, Blob::Saved(_)) && !self.blobs.is_empty(),
             Op::DirectionalDerivative(unknowns, knowns) => {
-                knowns.iter().all(|v| is_input(v.vr()))
+                knowns.iter().all(|v| is_input(v.vr()) || is_state(v.vr()))
                     && (!init || params_valid(&m.values))
                     && unknowns.iter().all(|v| is_output(v.vr()))
             }

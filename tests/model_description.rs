@@ -90,8 +90,10 @@ fn outputs_feed_through_only_where_the_physics_does() {
     let lateral = inputs(&["F_y", "q_y[", "F_tip_y", "root.a_y", "root.alpha_lat"]);
     let torsion = inputs(&["T_tip", "t_x[", "root.alpha_x"]);
     assert_eq!((vertical.len(), lateral.len(), torsion.len()), (24, 24, 22));
+    // Feedthrough: the inputs among an output's dependencies (the rest are states).
+    let is_input = |n: &String| tailboom::fmi::variables::by_name(n).is_some_and(|v| matches!(v.role, Role::Input(_)));
     let sorted = |n: &str| {
-        let mut d = deps[n].clone();
+        let mut d: Vec<String> = deps[n].iter().filter(|d| is_input(d)).cloned().collect();
         d.sort();
         d
     };
@@ -108,8 +110,40 @@ fn outputs_feed_through_only_where_the_physics_does() {
     both.sort();
     assert_eq!(sorted("root.strain_max"), both);
     for n in ["tip.w", "tip.v", "tip.phi", "w[3]", "v[3]", "q[1]", "tip.relDeflection"] {
-        assert!(deps[n].is_empty(), "{n} has no feedthrough");
+        assert!(sorted(n).is_empty(), "{n} has no feedthrough");
     }
-    let fed = deps.values().filter(|d| !d.is_empty()).count();
+    // Model Exchange: outputs list the states they read.
+    let mut tip: Vec<String> = deps["tip.w"].clone();
+    tip.sort();
+    let mut positions: Vec<String> = (1..=10).map(|n| format!("q[{n}]")).collect();
+    positions.sort();
+    assert_eq!(tip, positions);
+    assert_eq!(deps["q[4]"], ["q[4]"]);
+    assert!(deps["root.T"].contains(&"q_tor_dot[7]".to_string()) && !deps["root.T"].contains(&"q[1]".to_string()));
+    let fed = deps.keys().filter(|n| !sorted(n).is_empty()).count();
     assert_eq!(fed, 4 + 2 * tailboom::GAUGES + 4 + 2 + 1 + tailboom::GAUGES, "nothing else feeds through");
+}
+
+#[test]
+fn state_derivatives_depend_on_their_mode_and_their_family_inputs() {
+    let xml = model_description();
+    let block = &xml[xml.find("<Derivatives>").unwrap()..xml.find("</Derivatives>").unwrap()];
+    let name = |i: &str| table()[i.parse::<usize>().unwrap() - 1].name.clone();
+    let deps: std::collections::HashMap<String, Vec<String>> = block
+        .lines()
+        .filter(|l| l.contains("<Unknown"))
+        .map(|l| {
+            let attr = |a: &str| l.split(&format!("{a}=\"")).nth(1).unwrap().split('"').next().unwrap().to_string();
+            (name(&attr("index")), attr("dependencies").split_whitespace().map(name).collect())
+        })
+        .collect();
+    assert_eq!(deps.len(), 60, "(q, q_dot) of 10 modes in 3 families");
+    assert_eq!(deps["der(q[3])"], ["q_dot[3]"]);
+    let d = &deps["der(q_lat_dot[2])"];
+    assert!(d.contains(&"q_lat[2]".to_string()) && d.contains(&"q_lat_dot[2]".to_string()), "{d:?}");
+    assert!(d.contains(&"F_y".to_string()) && !d.contains(&"F_z".to_string()) && d.len() == 2 + 24, "{d:?}");
+    assert_eq!(deps["der(q_tor_dot[1])"].len(), 2 + 22);
+    // Each derivative names its state.
+    let der = table().iter().find(|v| v.name == "der(q_tor[5])").unwrap();
+    assert_eq!(table()[der.derivative_of.unwrap() as usize].name, "q_tor[5]");
 }

@@ -31,6 +31,7 @@ use std::time::{Duration, Instant, SystemTime};
 use tailboom::fmi::abi::{fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Status, fmi2String};
 use tailboom::fmi::calls::Call;
 use tailboom::fmi::instance::Phase;
+use tailboom::physics::simulation::STATES;
 
 const OK: fmi2Status = 0;
 const ERROR: fmi2Status = 3;
@@ -534,6 +535,16 @@ fn c_functions(call: Call) -> &'static [&'static str] {
         GetIntegerStatus => &["fmi2GetIntegerStatus"],
         GetBooleanStatus => &["fmi2GetBooleanStatus"],
         GetStringStatus => &["fmi2GetStringStatus"],
+        EnterEventMode => &["fmi2EnterEventMode"],
+        NewDiscreteStates => &["fmi2NewDiscreteStates"],
+        EnterContinuousTimeMode => &["fmi2EnterContinuousTimeMode"],
+        CompletedIntegratorStep => &["fmi2CompletedIntegratorStep"],
+        SetTime => &["fmi2SetTime"],
+        SetContinuousStates => &["fmi2SetContinuousStates"],
+        GetDerivatives => &["fmi2GetDerivatives"],
+        GetEventIndicators => &["fmi2GetEventIndicators"],
+        GetContinuousStates => &["fmi2GetContinuousStates"],
+        GetNominalsOfContinuousStates => &["fmi2GetNominalsOfContinuousStates"],
     }
 }
 
@@ -580,6 +591,21 @@ fn invoke(inst: &Inst, f: &str, time: f64) -> fmi2Status {
             "fmi2GetIntegerStatus" => (api.fmi2GetIntegerStatus)(c, 0, &mut i),
             "fmi2GetBooleanStatus" => (api.fmi2GetBooleanStatus)(c, 3, &mut i),
             "fmi2GetStringStatus" => (api.fmi2GetStringStatus)(c, 1, &mut s),
+            "fmi2EnterEventMode" => (api.fmi2EnterEventMode)(c),
+            "fmi2NewDiscreteStates" => {
+                let mut info = std::mem::zeroed();
+                (api.fmi2NewDiscreteStates)(c, &mut info)
+            }
+            "fmi2EnterContinuousTimeMode" => (api.fmi2EnterContinuousTimeMode)(c),
+            "fmi2CompletedIntegratorStep" => (api.fmi2CompletedIntegratorStep)(c, 1, &mut i, &mut i),
+            "fmi2SetTime" => (api.fmi2SetTime)(c, time),
+            "fmi2SetContinuousStates" => (api.fmi2SetContinuousStates)(c, [0.0; STATES].as_ptr(), STATES),
+            "fmi2GetDerivatives" => (api.fmi2GetDerivatives)(c, [0.0; STATES].as_mut_ptr(), STATES),
+            "fmi2GetEventIndicators" => (api.fmi2GetEventIndicators)(c, null_mut(), 0),
+            "fmi2GetContinuousStates" => (api.fmi2GetContinuousStates)(c, [0.0; STATES].as_mut_ptr(), STATES),
+            "fmi2GetNominalsOfContinuousStates" => {
+                (api.fmi2GetNominalsOfContinuousStates)(c, [0.0; STATES].as_mut_ptr(), STATES)
+            }
             other => panic!("no invocation for {other}"),
         }
     }
@@ -702,7 +728,7 @@ fn instantiate_probes(p: &mut Vec<Probe>) {
         )?;
         logged("empty-guid", &["fmi2Instantiate", "fmuGUID"])
     }));
-    for kind in [0, 2, -1] {
+    for kind in [2, -1] {
         p.push(probe(format!("instantiate/fmu-type-{kind}"), move |ctx| {
             let name = CString::new(format!("type-{kind}")).unwrap();
             check(ctx.instantiate(name.as_ptr(), kind, ctx.guid.as_ptr(), ctx.callbacks()).is_null(), "accepted")?;

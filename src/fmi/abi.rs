@@ -5,7 +5,7 @@
 #![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc)]
 
 use super::calls::Call;
-use super::instance::{refuse, Instance, Outcome, Phase, Status};
+use super::instance::{refuse, Instance, Interface, Outcome, Phase, Status};
 use super::model::{MODELS, TAIL_BOOM};
 use super::snapshot::Snapshot;
 use super::variables::{Kind, Value};
@@ -40,6 +40,7 @@ pub struct fmi2CallbackFunctions {
 const OK: fmi2Status = Status::Ok as fmi2Status;
 const ERROR: fmi2Status = Status::Error as fmi2Status;
 const FATAL: fmi2Status = Status::Fatal as fmi2Status;
+const MODEL_EXCHANGE: c_int = 0;
 const CO_SIMULATION: c_int = 1;
 /// Tags our heap objects so that a foreign or stale pointer is refused.
 const INSTANCE_TAG: u64 = 0x5441_494c_424f_4f4d; // "TAILBOOM"
@@ -206,11 +207,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // SAFETY: NUL-terminated when non-null.
         let given = (!fmu_guid.is_null()).then(|| unsafe { CStr::from_ptr(fmu_guid) }.to_string_lossy().into_owned());
         let model = given.as_deref().and_then(|g| MODELS.into_iter().find(|m| m.guid() == g));
-        let inst = Instance::new(name.clone().unwrap_or_default(), model.unwrap_or(&TAIL_BOOM), sink, logging_on != 0);
+        let model_or_default = model.unwrap_or(&TAIL_BOOM);
+        let interface = if fmu_type == MODEL_EXCHANGE { Interface::ModelExchange } else { Interface::CoSimulation };
+        let inst = Instance::new(name.clone().unwrap_or_default(), model_or_default, interface, sink, logging_on != 0);
         let problem = if name.is_none() {
             Some("instanceName is NULL".to_string())
-        } else if fmu_type != CO_SIMULATION {
-            Some(format!("fmuType {fmu_type}: this is a Co-Simulation FMU only (fmi2CoSimulation = 1)"))
+        } else if fmu_type == MODEL_EXCHANGE && !model_or_default.model_exchange {
+            Some(format!(
+                "fmuType 0: {} is a Co-Simulation FMU only (fmi2CoSimulation = 1)",
+                model_or_default.identifier
+            ))
+        } else if fmu_type != CO_SIMULATION && fmu_type != MODEL_EXCHANGE {
+            Some(format!("fmuType {fmu_type}: neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"))
         } else if let Some(given) = given.as_ref().filter(|_| model.is_none()) {
             let known: Vec<String> = MODELS.iter().map(|m| format!("{} {}", m.identifier, m.guid())).collect();
             Some(format!("fmuGUID {given} does not match this FMU ({})", known.join(", ")))
@@ -636,4 +644,108 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: c_int, val
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, kind: c_int, value: *mut fmi2String) -> fmi2Status {
     status_query(c, Call::GetStringStatus, kind, value, |_, _| None)
+}
+
+// ---------------------------------------------------------------- Model Exchange
+
+#[repr(C)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    guarded(c, Call::EnterEventMode, Instance::enter_event_mode)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+    guarded(c, Call::NewDiscreteStates, |inst| {
+        // SAFETY: NULL is checked; otherwise FMI passes a writable struct.
+        let Some(info) = (unsafe { info.as_mut() }) else { return refuse("eventInfo is NULL") };
+        let [needed, terminate, nominals, values, timed] = inst.new_discrete_states()?.map(c_int::from);
+        *info = fmi2EventInfo {
+            newDiscreteStatesNeeded: needed,
+            terminateSimulation: terminate,
+            nominalsOfContinuousStatesChanged: nominals,
+            valuesOfContinuousStatesChanged: values,
+            nextEventTimeDefined: timed,
+            nextEventTime: 0.0,
+        };
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    guarded(c, Call::EnterContinuousTimeMode, Instance::enter_continuous_time_mode)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _no_prior: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate: *mut fmi2Boolean,
+) -> fmi2Status {
+    guarded(c, Call::CompletedIntegratorStep, |inst| {
+        if enter_event_mode.is_null() || terminate.is_null() {
+            return refuse("enterEventMode or terminateSimulation is NULL");
+        }
+        let [event, stop] = inst.completed_integrator_step()?.map(c_int::from);
+        // SAFETY: both checked non-null; FMI passes writable booleans.
+        unsafe { (*enter_event_mode, *terminate) = (event, stop) };
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    guarded(c, Call::SetTime, |inst| inst.set_time(time))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+    guarded(c, Call::SetContinuousStates, |inst| {
+        // SAFETY: FMI passes `nx` states.
+        inst.set_continuous_states(unsafe { slice(x, nx, "x") }?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
+    guarded(c, Call::GetContinuousStates, |inst| {
+        // SAFETY: FMI passes `nx` writable values.
+        inst.continuous_states(unsafe { slice_mut(x, nx, "x") }?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status {
+    guarded(c, Call::GetDerivatives, |inst| {
+        // SAFETY: FMI passes `nx` writable values.
+        inst.derivatives(unsafe { slice_mut(dx, nx, "derivatives") }?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    guarded(c, Call::GetNominalsOfContinuousStates, |inst| {
+        // SAFETY: FMI passes `nx` writable values.
+        inst.nominals(unsafe { slice_mut(x, nx, "x_nominal") }?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _z: *mut fmi2Real, ni: usize) -> fmi2Status {
+    guarded(c, Call::GetEventIndicators, |inst| inst.event_indicators(ni))
 }

@@ -1,5 +1,7 @@
-//! The FMI 2.0 Co-Simulation state machine as one table: which function may
-//! be called in which phase.
+//! The FMI 2.0 state machines, Co-Simulation and Model Exchange, as one
+//! table: which function may be called in which phase. The two interfaces'
+//! running phases are disjoint (step mode; event and continuous-time mode),
+//! so one table serves both.
 
 use super::instance::Phase::{self, *};
 
@@ -51,24 +53,42 @@ calls! {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
-const ANY_BUT_FATAL: &[Phase] = &[Instantiated, Initialization, StepComplete, Terminated];
-const READABLE: &[Phase] = &[Initialization, StepComplete, Terminated];
-const WRITABLE: &[Phase] = &[Instantiated, Initialization, StepComplete];
+const ANY_BUT_FATAL: &[Phase] = &[Instantiated, Initialization, StepComplete, Terminated, EventMode, ContinuousTime];
+const READABLE: &[Phase] = &[Initialization, StepComplete, Terminated, EventMode, ContinuousTime];
+const WRITABLE: &[Phase] = &[Instantiated, Initialization, StepComplete, EventMode, ContinuousTime];
+const ME_READABLE: &[Phase] = &[Initialization, EventMode, ContinuousTime, Terminated];
 
 impl Call {
-    /// The phases in which the call is legal (FMI 2.0, section 4.2.4).
+    /// The phases in which the call is legal (FMI 2.0, sections 3.2.3 and 4.2.4).
     pub fn allowed(self) -> &'static [Phase] {
         use Call::*;
         match self {
             SetDebugLogging | Reset => ANY_BUT_FATAL,
-            FreeInstance => &[Instantiated, Initialization, StepComplete, Terminated, Fatal],
+            FreeInstance => &[Instantiated, Initialization, StepComplete, Terminated, Fatal, EventMode, ContinuousTime],
             SetupExperiment | EnterInitializationMode => &[Instantiated],
             ExitInitializationMode => &[Initialization],
-            Terminate | DoStep => &[StepComplete],
+            Terminate => &[StepComplete, EventMode, ContinuousTime],
+            DoStep => &[StepComplete],
+            EnterEventMode => &[EventMode, ContinuousTime],
+            NewDiscreteStates | EnterContinuousTimeMode => &[EventMode],
+            CompletedIntegratorStep | SetContinuousStates => &[ContinuousTime],
+            SetTime => &[EventMode, ContinuousTime],
+            GetDerivatives | GetEventIndicators | GetContinuousStates | GetNominalsOfContinuousStates => ME_READABLE,
             GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => READABLE,
-            SetReal | SetInteger | SetBoolean | SetString | SetRealInputDerivatives => WRITABLE,
+            SetReal | SetInteger | SetBoolean | SetString => WRITABLE,
+            SetRealInputDerivatives => &[Instantiated, Initialization, StepComplete],
             GetFmuState
             | SetFmuState
             | FreeFmuState

@@ -4,11 +4,13 @@
 
 use super::model::Model;
 use super::readout;
+
+mod exchange;
 use super::snapshot::Snapshot;
-use super::variables::{Kind, Load, Role, Value, Variable};
+use super::variables::{Kind, Load, Output, Role, Value, Variable};
 use crate::physics::boom::{BoomConfig, MAX_MODES};
 use crate::physics::load::Loads;
-use crate::physics::simulation::Simulation;
+use crate::physics::simulation::{Simulation, STATES};
 use crate::physics::structure::Plane;
 
 /// FMI status codes (fmi2Status).
@@ -43,9 +45,21 @@ pub fn refuse<T>(message: impl Into<String>) -> Outcome<T> {
 pub enum Phase {
     Instantiated,
     Initialization,
+    /// Co-Simulation: between steps.
     StepComplete,
     Terminated,
     Fatal,
+    /// Model Exchange: event mode (no events arise: it only leads on) and
+    /// continuous-time mode, where the master integrates the states.
+    EventMode,
+    ContinuousTime,
+}
+
+/// Which FMI interface an instance serves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
 }
 
 impl Phase {
@@ -54,9 +68,16 @@ impl Phase {
             Phase::Instantiated => "instantiated",
             Phase::Initialization => "initialization mode",
             Phase::StepComplete => "step mode",
+            Phase::EventMode => "event mode",
+            Phase::ContinuousTime => "continuous-time mode",
             Phase::Terminated => "terminated",
             Phase::Fatal => "fatal error",
         }
+    }
+
+    /// Whether the instance simulates: step mode, event or continuous-time mode.
+    pub fn is_running(self) -> bool {
+        matches!(self, Phase::StepComplete | Phase::EventMode | Phase::ContinuousTime)
     }
 
     pub(super) fn code(self) -> u8 {
@@ -64,7 +85,9 @@ impl Phase {
     }
 
     pub(super) fn from_code(code: u8) -> Option<Phase> {
-        [Phase::Instantiated, Phase::Initialization, Phase::StepComplete, Phase::Terminated].get(code as usize).copied()
+        use Phase::*;
+        let phases = [Instantiated, Initialization, StepComplete, Terminated, Fatal, EventMode, ContinuousTime];
+        phases.get(code as usize).copied().filter(|p| *p != Fatal)
     }
 }
 
@@ -82,6 +105,7 @@ pub type LogSink = Box<dyn Fn(Status, &str, &str)>;
 pub struct Instance {
     pub name: String,
     model: &'static Model,
+    interface: Interface,
     phase: Phase,
     log: LogSink,
     logging_on: bool,
@@ -97,10 +121,11 @@ pub struct Instance {
 }
 
 impl Instance {
-    pub fn new(name: String, model: &'static Model, log: LogSink, logging_on: bool) -> Instance {
+    pub fn new(name: String, model: &'static Model, interface: Interface, log: LogSink, logging_on: bool) -> Instance {
         let mut inst = Instance {
             name,
             model,
+            interface,
             phase: Phase::Instantiated,
             log,
             logging_on,
@@ -121,6 +146,10 @@ impl Instance {
 
     pub fn phase(&self) -> Phase {
         self.phase
+    }
+
+    pub fn interface(&self) -> Interface {
+        self.interface
     }
 
     /// The instance's time: the simulation's, or the start time before it exists.
@@ -176,7 +205,10 @@ impl Instance {
     /// instance stays in initialization mode for the master to correct it.
     pub fn exit_initialization_mode(&mut self) -> Outcome {
         self.simulation()?;
-        self.phase = Phase::StepComplete;
+        self.phase = match self.interface {
+            Interface::CoSimulation => Phase::StepComplete,
+            Interface::ModelExchange => Phase::EventMode,
+        };
         let sim = self.sim.as_ref().expect("built by simulation()");
         let boom = sim.boom();
         if !self.model.has_inputs {
@@ -230,8 +262,10 @@ impl Instance {
 
     /// Reads variables of one kind, handing each to `put(index, value)`.
     pub fn get(&mut self, vrs: &[u32], kind: Kind, mut put: impl FnMut(usize, Value)) -> Outcome {
-        let computed =
-            |vr: &u32| self.model.by_vr(*vr).is_some_and(|v| matches!(v.role, Role::Output(_) | Role::Calculated(_)));
+        let computed = |vr: &u32| {
+            let role = self.model.by_vr(*vr).map(|v| v.role);
+            matches!(role, Some(Role::Output(_) | Role::Calculated(_) | Role::State(_) | Role::Derivative(_)))
+        };
         if self.sim.is_none() && vrs.iter().any(computed) {
             self.simulation()?;
         }
@@ -239,6 +273,8 @@ impl Instance {
             let var = self.variable(*vr, kind)?;
             let value = match (var.role, &self.sim) {
                 (Role::Output(o), Some(sim)) => Value::Real(readout::output(sim, o)),
+                (Role::State(i), Some(sim)) => Value::Real(readout::state(sim, i)),
+                (Role::Derivative(i), Some(sim)) => Value::Real(readout::state_derivative(sim, i)),
                 (Role::Calculated(d), Some(sim)) => Value::Real(readout::derived(sim.boom(), d)),
                 _ => self.values[var.vr as usize].expect("parameters and inputs hold values"),
             };
@@ -277,7 +313,7 @@ impl Instance {
                     let plane = input.plane as usize;
                     changed[plane] = changed[plane].max(set_load(&mut self.loads[plane], input.load, value.as_f64()))
                 }
-                _ if self.phase != Phase::StepComplete => self.sim = None,
+                _ if !self.phase.is_running() => self.sim = None,
                 _ => {}
             }
         }
@@ -331,13 +367,16 @@ impl Instance {
             }
         }
         match var.role {
-            Role::Output(_) | Role::Calculated(_) => {
+            Role::Output(_) | Role::Calculated(_) | Role::State(_) | Role::Derivative(_) => {
                 refuse(format!("{name} has causality {} and cannot be set", var.causality()))
             }
             Role::Input(_) => Ok(false),
             Role::Parameter { tunable, .. } => match self.phase {
-                Phase::StepComplete if tunable => Ok(true),
-                Phase::StepComplete => {
+                Phase::StepComplete | Phase::EventMode if tunable => Ok(true),
+                Phase::ContinuousTime if tunable => {
+                    refuse(format!("{name} is tunable in event mode only: call fmi2EnterEventMode first"))
+                }
+                p if p.is_running() => {
                     refuse(format!("{name} is a fixed parameter: set it before fmi2ExitInitializationMode"))
                 }
                 _ => Ok(false),
@@ -457,28 +496,31 @@ impl Instance {
         seed: &[f64],
         out: &mut [f64],
     ) -> Outcome {
-        let mut delta = [Loads::default(); 3];
+        let (mut dx, mut du) = ([0.0; STATES], [Loads::default(); 3]);
         for (vr, s) in knowns.iter().zip(seed) {
             match self.variable(*vr, Kind::Real)?.role {
                 Role::Input(input) => {
-                    let loads = &mut delta[input.plane as usize];
+                    let loads = &mut du[input.plane as usize];
                     input.load.set(loads, input.load.of(loads) + s);
                 }
+                Role::State(i) | Role::Output(Output::Modal(i)) => dx[i] += s,
                 _ => {
-                    return refuse(format!(
-                        "{} is not an input: only inputs are knowns here",
-                        self.model.by_vr(*vr).expect("known").name
-                    ))
+                    let name = &self.model.by_vr(*vr).expect("known").name;
+                    return refuse(format!("{name} is not an input or a state: no derivative with respect to it"));
                 }
             }
         }
         self.simulation()?;
         let sim = self.sim.as_ref().expect("built by simulation()");
-        let jumps = readout::Jumps::of(sim, &delta);
+        let linear = readout::Linearised::along(sim, &dx, &du);
         for (vr, slot) in unknowns.iter().zip(out.iter_mut()) {
             *slot = match self.variable(*vr, Kind::Real)?.role {
-                Role::Output(o) => jumps.of_output(o),
-                _ => return refuse(format!("{} is not an output", self.model.by_vr(*vr).expect("unknown").name)),
+                Role::Output(o) => linear.output(o),
+                Role::Derivative(i) => linear.derivative(i),
+                _ => {
+                    let name = &self.model.by_vr(*vr).expect("unknown").name;
+                    return refuse(format!("{name} is not an output or a state derivative"));
+                }
             };
         }
         Ok(())
@@ -501,7 +543,18 @@ impl Instance {
         if snap.model != self.model.hash() {
             return refuse(format!("the FMU state is not of a {} instance", self.model.identifier));
         }
-        if snap.boom.is_none() && matches!(snap.phase, Phase::StepComplete | Phase::Terminated) {
+        let exchange_phase = matches!(snap.phase, Phase::EventMode | Phase::ContinuousTime);
+        let cs_phase = snap.phase == Phase::StepComplete;
+        if (exchange_phase && self.interface == Interface::CoSimulation)
+            || (cs_phase && self.interface == Interface::ModelExchange)
+        {
+            return refuse(format!(
+                "an FMU state in {} does not fit a {:?} instance",
+                snap.phase.name(),
+                self.interface
+            ));
+        }
+        if snap.boom.is_none() && (snap.phase.is_running() || snap.phase == Phase::Terminated) {
             return refuse(format!("FMU state in {} has no boom state", snap.phase.name()));
         }
         let sim = match &snap.boom {

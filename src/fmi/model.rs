@@ -17,6 +17,8 @@ pub struct Model {
     pub base: fn() -> BoomConfig,
     /// Whether the model has inputs to interpolate and differentiate by.
     pub has_inputs: bool,
+    /// Whether it also serves Model Exchange (its modes as continuous states).
+    pub model_exchange: bool,
     pub(super) xml: OnceLock<String>,
     pub(super) guid: OnceLock<String>,
 }
@@ -29,6 +31,7 @@ pub static TAIL_BOOM: Model = Model {
     table: OnceLock::new(),
     base: BoomConfig::default,
     has_inputs: true,
+    model_exchange: true,
     xml: OnceLock::new(),
     guid: OnceLock::new(),
 };
@@ -41,6 +44,7 @@ pub static ROTOR_LOAD: Model = Model {
     table: OnceLock::new(),
     base: rotor_base,
     has_inputs: false,
+    model_exchange: false,
     xml: OnceLock::new(),
     guid: OnceLock::new(),
 };

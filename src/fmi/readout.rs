@@ -5,8 +5,8 @@
 use super::variables::{Derived, Output};
 use crate::physics::boom::Boom;
 use crate::physics::load::Loads;
-use crate::physics::simulation::{RootLoads, Simulation};
-use crate::physics::structure::{Plane, GAUGES};
+use crate::physics::simulation::{Simulation, STATES};
+use crate::physics::structure::Plane;
 
 /// The value of an output now.
 pub fn output(sim: &Simulation, output: Output) -> f64 {
@@ -69,6 +69,20 @@ fn norm_derivative(a: &[f64], b: &[f64], order: u32) -> f64 {
     }
 }
 
+/// Continuous state i (Model Exchange).
+pub fn state(sim: &Simulation, i: usize) -> f64 {
+    let mut x = [0.0; STATES];
+    sim.modal_states(&mut x);
+    x[i]
+}
+
+/// The time derivative of state i.
+pub fn state_derivative(sim: &Simulation, i: usize) -> f64 {
+    let mut dx = [0.0; STATES];
+    sim.state_derivatives(&mut dx);
+    dx[i]
+}
+
 /// The value of a calculated parameter.
 pub fn derived(boom: &Boom, derived: Derived) -> f64 {
     let sec = &boom.section;
@@ -85,48 +99,40 @@ pub fn derived(boom: &Boom, derived: Derived) -> f64 {
     }
 }
 
-/// The instant jumps of the feedthrough outputs for a jump of the loads:
-/// their exact derivatives, the model being linear in its inputs.
-pub struct Jumps<'a> {
+/// Directional derivatives: the boom's linear part along a perturbation of
+/// its states and loads, beside the boom itself (for the peak strain, the
+/// one output that is not linear).
+pub struct Linearised<'a> {
     sim: &'a Simulation,
-    tip: [f64; 3],
-    root: [RootLoads; 3],
-    /// Gauge moments, vertical and lateral.
-    gauges: [[f64; GAUGES]; 2],
+    delta: Simulation,
 }
 
-impl<'a> Jumps<'a> {
-    pub fn of(sim: &'a Simulation, delta: &[Loads; 3]) -> Jumps<'a> {
-        let jump = |p: Plane| sim.family(p).feedthrough(&delta[p as usize]);
-        let [(tv, rv), (tl, rl), (tt, rt)] = Plane::ALL.map(jump);
-        let gauges = [Plane::Vertical, Plane::Lateral].map(|p| sim.family(p).gauge_feedthrough(&delta[p as usize]));
-        Jumps { sim, tip: [tv, tl, tt], root: [rv, rl, rt], gauges }
+impl<'a> Linearised<'a> {
+    pub fn along(sim: &'a Simulation, dx: &[f64; STATES], du: &[Loads; 3]) -> Linearised<'a> {
+        Linearised { sim, delta: sim.linear_part(dx, du) }
     }
 
-    /// ∂(output)/∂(loads) along the jump.
-    pub fn of_output(&self, output: Output) -> f64 {
-        let strain =
-            |p: Plane, k: usize| self.gauges[p as usize][k] * self.sim.family(p).basis().gauges[k].strain_per_moment;
+    /// ∂(output)·(dx, du).
+    pub fn output(&self, output: Output) -> f64 {
+        let (now, d) = (self.sim, &self.delta);
+        let bending = [Plane::Vertical, Plane::Lateral];
         match output {
-            Output::TipAcceleration(p) => self.tip[p as usize],
-            Output::RootMoment(p) => self.root[p as usize].moment,
-            Output::RootShear(p) => self.root[p as usize].shear,
-            Output::RootStrain(p) => self.root[p as usize].strain,
-            Output::RootShearStress => {
-                self.root[Plane::Torsion as usize].shear * self.sim.family(Plane::Torsion).basis().stress_per_load
-            }
-            Output::GaugeMoment(p, k) => self.gauges[p as usize][k],
-            Output::GaugeStrain(p, k) => strain(p, k),
             Output::RootStrainMax => {
-                let now = [Plane::Vertical, Plane::Lateral].map(|p| self.sim.family(p).root_loads().strain);
-                norm_rate(now, [self.root[0].strain, self.root[1].strain])
+                let strain = |s: &Simulation| bending.map(|p| s.family(p).root_loads().strain);
+                norm_rate(strain(now), strain(d))
             }
             Output::GaugeStrainMax(k) => {
-                let now = [Plane::Vertical, Plane::Lateral].map(|p| self.sim.family(p).gauge_strain(k));
-                norm_rate(now, [strain(Plane::Vertical, k), strain(Plane::Lateral, k)])
+                let strain = |s: &Simulation| bending.map(|p| s.family(p).gauge_strain(k));
+                norm_rate(strain(now), strain(d))
             }
-            _ => 0.0,
+            Output::RotorTotal | Output::RotorStrip(_) | Output::TailThrust | Output::TailTorque => 0.0,
+            linear => self::output(d, linear),
         }
+    }
+
+    /// ∂(der(x_i))·(dx, du).
+    pub fn derivative(&self, i: usize) -> f64 {
+        state_derivative(&self.delta, i)
     }
 }
 

@@ -120,16 +120,32 @@ pub enum Output {
 }
 
 impl Output {
+    /// The continuous states the output reads (Model Exchange dependencies).
+    pub fn states(self) -> Vec<usize> {
+        let pos = |p: Plane| state_indices(p).0;
+        let vel = |p: Plane| state_indices(p).1;
+        let both = |p: Plane| pos(p).chain(vel(p)).collect::<Vec<_>>();
+        match self {
+            Output::TipDeflection(p) | Output::StripDeflection(p, _) => pos(p).collect(),
+            Output::RelativeDeflection => pos(Plane::Vertical).collect(),
+            Output::TipVelocity(p) => vel(p).collect(),
+            Output::Modal(n) => vec![n],
+            Output::TipAcceleration(p)
+            | Output::RootMoment(p)
+            | Output::RootShear(p)
+            | Output::RootStrain(p)
+            | Output::GaugeMoment(p, _)
+            | Output::GaugeStrain(p, _) => both(p),
+            Output::RootShearStress => both(Plane::Torsion),
+            Output::RootStrainMax | Output::GaugeStrainMax(_) => [both(Plane::Vertical), both(Plane::Lateral)].concat(),
+            Output::RotorTotal | Output::RotorStrip(_) | Output::TailThrust | Output::TailTorque => Vec::new(),
+        }
+    }
+
     /// The families whose inputs feed through to the output within a step.
     pub fn feedthrough(self) -> &'static [Plane] {
         const BENDING: &[Plane] = &[Plane::Vertical, Plane::Lateral];
-        let one = |p: Plane| -> &'static [Plane] {
-            match p {
-                Plane::Vertical => &[Plane::Vertical],
-                Plane::Lateral => &[Plane::Lateral],
-                Plane::Torsion => &[Plane::Torsion],
-            }
-        };
+        let one = single;
         match self {
             Output::TipAcceleration(p)
             | Output::RootMoment(p)
@@ -178,6 +194,17 @@ pub enum Role {
     Input(Input),
     Output(Output),
     Calculated(Derived),
+    /// A continuous state of Model Exchange (index into the state vector),
+    /// beyond the vertical q[n] outputs, which are states 0…9.
+    State(usize),
+    /// The time derivative of state i.
+    Derivative(usize),
+}
+
+/// The state-vector indices of family `plane`'s positions and velocities.
+pub fn state_indices(plane: Plane) -> (std::ops::Range<usize>, std::ops::Range<usize>) {
+    let first = 2 * MAX_MODES * plane as usize;
+    (first..first + MAX_MODES, first + MAX_MODES..first + 2 * MAX_MODES)
 }
 
 /// Which knowns an initial unknown depends on (ModelStructure/InitialUnknowns).
@@ -214,6 +241,8 @@ pub struct Variable {
     pub max: Option<f64>,
     pub description: String,
     pub depends: Depends,
+    /// For a state derivative: the value reference of its state.
+    pub derivative_of: Option<u32>,
 }
 
 impl Variable {
@@ -240,6 +269,7 @@ impl Variable {
             Role::Input(_) => "input",
             Role::Output(_) => "output",
             Role::Calculated(_) => "calculatedParameter",
+            Role::State(_) | Role::Derivative(_) => "local",
         }
     }
 
@@ -247,7 +277,7 @@ impl Variable {
         match self.role {
             Role::Parameter { tunable: true, .. } => "tunable",
             Role::Parameter { .. } | Role::Calculated(_) => "fixed",
-            Role::Input(_) | Role::Output(_) => "continuous",
+            Role::Input(_) | Role::Output(_) | Role::State(_) | Role::Derivative(_) => "continuous",
         }
     }
 
@@ -255,7 +285,7 @@ impl Variable {
     pub fn initial(&self) -> Option<&'static str> {
         match self.role {
             Role::Parameter { .. } => Some("exact"),
-            Role::Output(_) | Role::Calculated(_) => Some("calculated"),
+            Role::Output(_) | Role::Calculated(_) | Role::State(_) | Role::Derivative(_) => Some("calculated"),
             Role::Input(_) => None,
         }
     }
@@ -300,6 +330,7 @@ impl Builder {
             max: None,
             description: description.into(),
             depends: Depends::Nothing,
+            derivative_of: None,
         });
         self.0.last_mut().expect("just pushed")
     }
@@ -392,6 +423,7 @@ pub(super) fn tail_boom() -> Vec<Variable> {
     calculated(&mut b);
     real_boom(&mut b);
     three_axes(&mut b);
+    model_exchange(&mut b);
     b.0
 }
 
@@ -1169,3 +1201,74 @@ fn set_polar<const K: usize>(c: &mut BoomConfig, v: Value) -> Result<(), ParamEr
 }
 
 const POLAR_SETTERS: [Apply; MASSES] = [set_polar::<0>, set_polar::<1>, set_polar::<2>, set_polar::<3>];
+
+/// Model Exchange: the modal states beyond the vertical q[n] outputs, and
+/// the derivatives of all of them. Appended, like the others.
+fn model_exchange(b: &mut Builder) {
+    let name = |i: usize| state_name(i);
+    for i in MAX_MODES..6 * MAX_MODES {
+        let unit = state_unit(i);
+        let doc = format!("Continuous state (Model Exchange): {}", state_meaning(i));
+        b.push(name(i), Kind::Real, Role::State(i), doc).unit = Some(unit);
+    }
+    for i in 0..6 * MAX_MODES {
+        let state = b.0.iter().find(|v| v.name == name(i)).map(|v| v.vr);
+        let doc = format!("Time derivative of {}", name(i));
+        let plane = Plane::ALL[i / (2 * MAX_MODES)];
+        let v = b.push(format!("der({})", name(i)), Kind::Real, Role::Derivative(i), doc);
+        v.unit = Some(derivative_unit(i));
+        v.derivative_of = state;
+        // q̇ starts at rest; q̈ feels the loads from the start.
+        v.depends = if velocity(i) { Depends::Loads(single(plane)) } else { Depends::Nothing };
+    }
+}
+
+/// Whether state i is a rate (q̇) rather than a coordinate.
+pub fn velocity(i: usize) -> bool {
+    (i / MAX_MODES) % 2 == 1
+}
+
+fn single(plane: Plane) -> &'static [Plane] {
+    match plane {
+        Plane::Vertical => &[Plane::Vertical],
+        Plane::Lateral => &[Plane::Lateral],
+        Plane::Torsion => &[Plane::Torsion],
+    }
+}
+
+/// The variable name of state i: q[n], q_dot[n], q_lat[n], q_lat_dot[n], q_tor[n], q_tor_dot[n].
+pub fn state_name(i: usize) -> String {
+    let (family, velocity, n) = (i / (2 * MAX_MODES), (i / MAX_MODES) % 2 == 1, i % MAX_MODES + 1);
+    let stem = ["q", "q_lat", "q_tor"][family];
+    if velocity {
+        format!("{stem}_dot[{n}]")
+    } else {
+        format!("{stem}[{n}]")
+    }
+}
+
+fn state_meaning(i: usize) -> String {
+    let family = ["vertical", "lateral", "torsion"][i / (2 * MAX_MODES)];
+    let what = if (i / MAX_MODES) % 2 == 1 { "rate of the modal coordinate" } else { "modal coordinate" };
+    format!("{what} of {family} mode {} (0 beyond the modes kept)", i % MAX_MODES + 1)
+}
+
+fn state_unit(i: usize) -> &'static str {
+    let torsion = i >= 4 * MAX_MODES;
+    match ((i / MAX_MODES) % 2 == 1, torsion) {
+        (false, false) => "m",
+        (true, false) => "m/s",
+        (false, true) => "rad",
+        (true, true) => "rad/s",
+    }
+}
+
+fn derivative_unit(i: usize) -> &'static str {
+    let torsion = i >= 4 * MAX_MODES;
+    match ((i / MAX_MODES) % 2 == 1, torsion) {
+        (false, false) => "m/s",
+        (true, false) => "m/s2",
+        (false, true) => "rad/s",
+        (true, true) => "rad/s2",
+    }
+}

@@ -5,7 +5,9 @@
 use super::instance::CATEGORIES;
 use super::model::{Model, TAIL_BOOM};
 use super::snapshot::hash64;
-use super::variables::{Role, Value, Variable};
+use super::variables::{velocity, Output, Role, Value, Variable};
+use crate::physics::boom::MAX_MODES;
+use crate::physics::structure::Plane;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use sha2::{Digest, Sha256};
@@ -126,6 +128,21 @@ fn write(model: &Model, guid: &str) -> String {
             ("providesDirectionalDerivative", flag(model.has_inputs)),
         ],
     );
+    if model.model_exchange {
+        x.empty(
+            "ModelExchange",
+            &[
+                ("modelIdentifier", model.identifier),
+                ("needsExecutionTool", "false"),
+                ("completedIntegratorStepNotNeeded", "true"),
+                ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                ("canNotUseMemoryManagementFunctions", "true"),
+                ("canGetAndSetFMUstate", "true"),
+                ("canSerializeFMUstate", "true"),
+                ("providesDirectionalDerivative", "true"),
+            ],
+        );
+    }
     units(&mut x);
     x.open("LogCategories", &[]);
     for (name, description) in CATEGORIES {
@@ -137,7 +154,7 @@ fn write(model: &Model, guid: &str) -> String {
     x.open("ModelVariables", &[]);
     model.table().iter().for_each(|v| variable(&mut x, v));
     x.close("ModelVariables");
-    structure(&mut x, model.table());
+    structure(&mut x, model.table(), model.model_exchange);
     x.close("fmiModelDescription");
     let mut text = String::from_utf8(x.0.into_inner()).expect("quick-xml writes UTF-8");
     text.push('\n');
@@ -197,33 +214,62 @@ fn variable(x: &mut Xml, v: &Variable) {
     if let Some(s) = &start {
         attrs.push(("start", s));
     }
+    let derivative = v.derivative_of.map(|vr| (vr + 1).to_string());
+    if let Some(d) = &derivative {
+        attrs.push(("derivative", d));
+    }
     x.empty(&format!("{:?}", v.kind), &attrs);
     x.close("ScalarVariable");
 }
 
-/// Outputs with their feedthrough inputs; initial unknowns with their knowns.
-fn structure(x: &mut Xml, table: &[Variable]) {
-    let index = |name: &str| table.iter().position(|v| v.name == name).map(|i| (i + 1).to_string());
-    let unknown = |x: &mut Xml, v: &Variable, knowns: Vec<&str>| {
-        let deps: Vec<String> = knowns.iter().filter_map(|n| index(n)).collect();
-        let i = (v.vr + 1).to_string();
-        x.empty("Unknown", &[("index", &i), ("dependencies", &deps.join(" "))]);
+/// Outputs with the states they read and their feedthrough inputs; state
+/// derivatives with theirs (Model Exchange); initial unknowns with their knowns.
+fn structure(x: &mut Xml, table: &[Variable], exchange: bool) {
+    let index = |name: &str| table.iter().position(|v| v.name == name).map(|i| i + 1);
+    let state = |i: usize| -> usize {
+        let is = |v: &&Variable| matches!(v.role, Role::Output(Output::Modal(n)) | Role::State(n) if n == i);
+        table.iter().position(|v| is(&v)).expect("every state is a variable") + 1
+    };
+    let inputs = |planes: &[Plane]| -> Vec<usize> {
+        let fed = |v: &&Variable| matches!(v.role, Role::Input(input) if planes.contains(&input.plane));
+        table.iter().filter(fed).map(|v| v.vr as usize + 1).collect()
+    };
+    let unknown = |x: &mut Xml, v: &Variable, mut deps: Vec<usize>| {
+        deps.sort_unstable();
+        deps.dedup();
+        let deps: Vec<String> = deps.iter().map(usize::to_string).collect();
+        x.empty("Unknown", &[("index", &(v.vr + 1).to_string()), ("dependencies", &deps.join(" "))]);
     };
     x.open("ModelStructure", &[]);
     x.open("Outputs", &[]);
     for v in table {
         if let Role::Output(o) = v.role {
-            let planes = o.feedthrough();
-            let fed = |i: &&Variable| matches!(i.role, Role::Input(input) if planes.contains(&input.plane));
-            unknown(x, v, table.iter().filter(fed).map(|i| i.name.as_str()).collect());
+            let states = if exchange { o.states().into_iter().map(state).collect() } else { Vec::new() };
+            unknown(x, v, [states, inputs(o.feedthrough())].concat());
         }
     }
     x.close("Outputs");
+    if exchange {
+        x.open("Derivatives", &[]);
+        for v in table {
+            if let Role::Derivative(i) = v.role {
+                // q̇ is its own state; q̈ = f − 2ζω q̇ − ω² q reads both and the family's loads.
+                let deps = if velocity(i) {
+                    let plane = Plane::ALL[i / (2 * MAX_MODES)];
+                    [vec![state(i - MAX_MODES), state(i)], inputs(&[plane])].concat()
+                } else {
+                    vec![state(i + MAX_MODES)]
+                };
+                unknown(x, v, deps);
+            }
+        }
+        x.close("Derivatives");
+    }
     x.open("InitialUnknowns", &[]);
-    for v in table.iter().filter(|v| matches!(v.role, Role::Output(_) | Role::Calculated(_))) {
-        let mut knowns = v.depends.names();
-        knowns.sort_by_key(|n| index(n).map(|i| i.parse::<usize>().unwrap_or(0)));
-        unknown(x, v, knowns);
+    let initial =
+        |v: &&Variable| matches!(v.role, Role::Output(_) | Role::Calculated(_) | Role::State(_) | Role::Derivative(_));
+    for v in table.iter().filter(initial) {
+        unknown(x, v, v.depends.names().iter().filter_map(|n| index(n)).collect());
     }
     x.close("InitialUnknowns");
     x.close("ModelStructure");

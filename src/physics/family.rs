@@ -161,6 +161,16 @@ impl Family {
         self.stale.set(true);
     }
 
+    /// Sets the modal coordinates and rates of the modes kept (the leading
+    /// entries of `q` and `q_dot`): a master integrating the modes itself.
+    pub fn set_motion(&mut self, q: &[f64], q_dot: &[f64]) {
+        let n = self.state.q.len();
+        self.state.q.copy_from_slice(&q[..n]);
+        self.state.q_dot.copy_from_slice(&q_dot[..n]);
+        self.update_idle();
+        self.stale.set(true);
+    }
+
     /// Holds `loads` from now on (rates stay as they are).
     pub fn set_loads(&mut self, loads: &Loads) {
         let strips_changed = loads.strips != self.state.loads.strips;
@@ -355,6 +365,23 @@ impl Family {
         for (z, h) in d.phasors.iter_mut().zip(&self.rotor.harmonics) {
             *z *= Complex64::new(0.0, h.frequency);
         }
+        d.update_strip_resultant();
+        d.stale.set(true);
+        d
+    }
+
+    /// The family's linear part at a perturbation: state `delta.q`,
+    /// `delta.q_dot` and loads `delta.loads`, the rotor's forcing (which
+    /// depends on time alone) removed. Its outputs are the exact directional
+    /// derivatives of the outputs along that perturbation: the model is
+    /// linear in its state and loads.
+    pub fn linear_part(&self, delta: FamilyState) -> Family {
+        let mut d = self.clone();
+        d.state = FamilyState { rates: Loads::default(), ..delta };
+        d.force.update(&d.basis.modes, None, &d.state.loads);
+        d.force_rate = ModalLoad::new(self.basis.modes.len());
+        d.ramping = false;
+        d.phasors.iter_mut().for_each(|z| *z = Complex64::new(0.0, 0.0));
         d.update_strip_resultant();
         d.stale.set(true);
         d

@@ -2,10 +2,14 @@
 //! vertical bending, lateral bending, torsion — which step together.
 
 use crate::error::ParamError;
-use crate::physics::boom::{Boom, BoomConfig};
+use crate::physics::boom::{Boom, BoomConfig, MAX_MODES};
 pub use crate::physics::family::{Family, FamilyState, RootLoads, RotorDrive};
+use crate::physics::load::Loads;
 use crate::physics::structure::Plane;
 use serde::{Deserialize, Serialize};
+
+/// Continuous states of the Model Exchange interface: (q, q̇) × MAX_MODES × 3 families.
+pub const STATES: usize = 6 * MAX_MODES;
 
 /// Everything that changes in time: a plain value, snapshot with serde.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -126,6 +130,55 @@ impl Simulation {
             d.families = d.families.each_ref().map(Family::derivative);
         }
         d
+    }
+
+    /// The boom's linear part at a perturbation of the states (as in
+    /// [`Simulation::modal_states`]) and of each family's loads (see
+    /// [`Family::linear_part`]): outputs and state derivatives read of it
+    /// are the exact directional derivatives along the perturbation.
+    pub fn linear_part(&self, dx: &[f64; STATES], loads: &[Loads; 3]) -> Simulation {
+        let mut d = self.clone();
+        for ((family, chunk), delta) in d.families.iter_mut().zip(dx.chunks(2 * MAX_MODES)).zip(loads) {
+            let n = family.state().q.len();
+            let (q, q_dot) = chunk.split_at(MAX_MODES);
+            let state =
+                FamilyState { q: q[..n].to_vec(), q_dot: q_dot[..n].to_vec(), loads: *delta, ..Default::default() };
+            *family = family.linear_part(state);
+        }
+        d
+    }
+
+    /// The continuous states a master integrates (Model Exchange): q then q̇
+    /// of each family, vertical, lateral, torsion, MAX_MODES of each; the
+    /// entries of modes not kept stay 0.
+    pub fn modal_states(&self, x: &mut [f64; STATES]) {
+        x.fill(0.0);
+        for (family, chunk) in self.families.iter().zip(x.chunks_mut(2 * MAX_MODES)) {
+            let (q, q_dot) = chunk.split_at_mut(MAX_MODES);
+            let s = family.state();
+            q[..s.q.len()].copy_from_slice(&s.q);
+            q_dot[..s.q_dot.len()].copy_from_slice(&s.q_dot);
+        }
+    }
+
+    pub fn set_modal_states(&mut self, x: &[f64; STATES]) {
+        for (family, chunk) in self.families.iter_mut().zip(x.chunks(2 * MAX_MODES)) {
+            let (q, q_dot) = chunk.split_at(MAX_MODES);
+            family.set_motion(q, q_dot);
+        }
+    }
+
+    /// d/dt of [`Simulation::modal_states`]: (q̇, q̈) of each family.
+    pub fn state_derivatives(&self, dx: &mut [f64; STATES]) {
+        dx.fill(0.0);
+        for (family, chunk) in self.families.iter().zip(dx.chunks_mut(2 * MAX_MODES)) {
+            let (dq, dq_dot) = chunk.split_at_mut(MAX_MODES);
+            let s = family.state();
+            dq[..s.q_dot.len()].copy_from_slice(&s.q_dot);
+            for (n, a) in dq_dot.iter_mut().take(s.q.len()).enumerate() {
+                *a = family.modal_acceleration(n);
+            }
+        }
     }
 
     /// Advances every family by `h` > 0 exactly (an idle one costs nothing).

@@ -72,4 +72,15 @@ api! {
     fmi2GetIntegerStatus: unsafe extern "C" fn(fmi2Component, c_int, *mut fmi2Integer) -> fmi2Status,
     fmi2GetBooleanStatus: unsafe extern "C" fn(fmi2Component, c_int, *mut fmi2Boolean) -> fmi2Status,
     fmi2GetStringStatus: unsafe extern "C" fn(fmi2Component, c_int, *mut fmi2String) -> fmi2Status,
+    fmi2EnterEventMode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
+    fmi2NewDiscreteStates: unsafe extern "C" fn(fmi2Component, *mut tailboom::fmi::abi::fmi2EventInfo) -> fmi2Status,
+    fmi2EnterContinuousTimeMode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
+    fmi2CompletedIntegratorStep:
+        unsafe extern "C" fn(fmi2Component, fmi2Boolean, *mut fmi2Boolean, *mut fmi2Boolean) -> fmi2Status,
+    fmi2SetTime: unsafe extern "C" fn(fmi2Component, fmi2Real) -> fmi2Status,
+    fmi2SetContinuousStates: unsafe extern "C" fn(fmi2Component, *const fmi2Real, usize) -> fmi2Status,
+    fmi2GetDerivatives: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status,
+    fmi2GetEventIndicators: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status,
+    fmi2GetContinuousStates: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status,
+    fmi2GetNominalsOfContinuousStates: unsafe extern "C" fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status,
 }

@@ -13,7 +13,8 @@ REAL = {"taper": True, "mass[1].m": 30.0, "mass[1].J": 3.0, "mass[2].m": 10.0, "
 def test_model_structure_lists_the_root_motion_and_gauges(fmu):
     md = read_model_description(fmu)
     by_index = {i + 1: v.name for i, v in enumerate(md.modelVariables)}
-    outputs = {u.variable.name: {d.name for d in u.dependencies} for u in md.outputs}
+    # The inputs each output depends on (the rest of its dependencies are states).
+    outputs = {u.variable.name: {d.name for d in u.dependencies if d.causality == "input"} for u in md.outputs}
     for name in ["root.M", "root.Q", "tip.w_ddot", "gauge[1].M", "gauge[4].strain"]:
         assert {"root.a_z", "root.alpha", "F_z", "F_tip_z"} <= outputs[name], name
     assert outputs["tip.w"] == set() and outputs["w[3]"] == set()
