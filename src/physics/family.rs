@@ -436,27 +436,6 @@ impl Family {
         self.now().root
     }
 
-    /// The jump of (tip acceleration, root loads) when `loads` are added at
-    /// an instant: the direct feedthrough, i.e. the exact partial derivatives
-    /// of those outputs with respect to the loads (the model is linear).
-    pub fn feedthrough(&self, loads: &Loads) -> (f64, RootLoads) {
-        let mut modal = ModalLoad::new(self.basis.modes.len());
-        modal.update(&self.basis.modes, None, loads);
-        self.inertia_balance(loads.resultant(self.basis.length), loads.root_motion, &modal.modal)
-    }
-
-    /// The jump of the gauge moments when `loads` are added at an instant
-    /// (their exact partial derivatives, as for [`Family::feedthrough`]).
-    pub fn gauge_feedthrough(&self, loads: &Loads) -> [f64; GAUGES] {
-        let mut modal = ModalLoad::new(self.basis.modes.len());
-        modal.update(&self.basis.modes, None, loads);
-        std::array::from_fn(|k| {
-            let g = &self.basis.gauges[k];
-            let strips: f64 = g.per_strip.iter().zip(&loads.strips).map(|(c, q)| c * q).sum();
-            self.gauge_balance(k, g.per_total * loads.total + g.per_tip * loads.tip + strips, loads, &modal.modal)
-        })
-    }
-
     /// Bending moment [N·m] at gauge `k` by force summation over what lies
     /// outboard of it: applied loads minus inertia loads, masses included.
     pub fn gauge_moment(&self, k: usize) -> f64 {
