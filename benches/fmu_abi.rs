@@ -1,8 +1,10 @@
 //! ns per communication step through the real C ABI of the built FMU
 //! binary (target/release/libtailboom.so, loaded with libloading): set F_z,
-//! fmi2DoStep, get tip.w, tip.w_ddot, root.M and root.strain.
+//! fmi2DoStep, get tip.w, tip.w_ddot, root.M and root.strain; and the same
+//! master, in the same run, on the do-nothing FMU of benches/null_fmu
+//! (compiled here with the system C compiler), the floor of a step's cost.
 
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use libloading::{Library, Symbol};
 use std::ffi::{c_char, c_int, c_void, CString};
 use tailboom::fmi::variables::by_name;
@@ -24,53 +26,74 @@ fn library() -> Library {
     unsafe { Library::new(path) }.expect("build it first: cargo build --release --lib")
 }
 
+/// benches/null_fmu/null.c as a shared library, built with `cc`.
+fn null_library() -> Library {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let out = format!("{root}/target/null_fmu");
+    std::fs::create_dir_all(&out).expect("target/null_fmu");
+    let lib = format!("{out}/libnull.so");
+    let status = std::process::Command::new("cc")
+        .args(["-O2", "-shared", "-fPIC", &format!("-I{root}/benches/null_fmu/include")])
+        .args([format!("{root}/benches/null_fmu/null.c"), "-o".into(), lib.clone()])
+        .status()
+        .expect("a C compiler (cc) for the null FMU");
+    assert!(status.success(), "compiling the null FMU");
+    // SAFETY: the null FMU has no initialisers.
+    unsafe { Library::new(lib) }.expect("loading the null FMU")
+}
+
 fn vr(name: &str) -> u32 {
     by_name(name).expect(name).vr
 }
 
-fn bench(c: &mut Criterion) {
-    let lib = library();
+/// One communication step, as a native master does it: set one input,
+/// step, get four outputs, through `lib`'s C functions.
+fn bench_library(c: &mut Criterion, lib: &Library, label: &str, modes: i32) {
     let callbacks = Box::new(fmi::fmi2::CallbackFunctions::default());
-    let mut group = c.benchmark_group("fmu_step");
-    for modes in [4, 10] {
-        // SAFETY: symbols of the FMI 2.0 C ABI with their standard signatures.
-        unsafe {
-            let instantiate: Symbol<Instantiate> = lib.get(b"fmi2Instantiate").unwrap();
-            let setup: Symbol<Setup> = lib.get(b"fmi2SetupExperiment").unwrap();
-            let enter: Symbol<Plain> = lib.get(b"fmi2EnterInitializationMode").unwrap();
-            let exit: Symbol<Plain> = lib.get(b"fmi2ExitInitializationMode").unwrap();
-            let set_int: Symbol<Integers> = lib.get(b"fmi2SetInteger").unwrap();
-            let set_real: Symbol<unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> c_int> =
-                lib.get(b"fmi2SetReal").unwrap();
-            let get_real: Symbol<Reals> = lib.get(b"fmi2GetReal").unwrap();
-            let step: Symbol<Step> = lib.get(b"fmi2DoStep").unwrap();
-            let free: Symbol<Free> = lib.get(b"fmi2FreeInstance").unwrap();
-            let (name, id) = (CString::new("bench").unwrap(), CString::new(guid()).unwrap());
-            let cb = &*callbacks as *const _ as *const c_void;
-            let inst = instantiate(name.as_ptr(), 1, id.as_ptr(), std::ptr::null(), cb, 0, 0);
-            assert!(!inst.is_null());
-            setup(inst, 0, 0.0, 0.0, 0, 0.0);
-            set_int(inst, &vr("nModes"), 1, &(modes as c_int));
-            enter(inst);
-            assert_eq!(exit(inst), 0);
-            let f_z = vr("F_z");
-            let outs = [vr("tip.w"), vr("tip.w_ddot"), vr("root.M"), vr("root.strain")];
-            let mut values = [0.0; 4];
-            let (h, mut t) = (1e-3, 0.0f64);
-            group.bench_with_input(BenchmarkId::new("set_step_get4", modes), &modes, |b, _| {
-                b.iter(|| {
-                    let force = 1e3 * t; // any changing load
-                    set_real(inst, &f_z, 1, &force);
-                    step(inst, t, h, 1);
-                    t += h;
-                    get_real(inst, outs.as_ptr(), 4, values.as_mut_ptr());
-                    black_box(values[0])
-                })
-            });
-            free(inst);
-        }
+    // SAFETY: symbols of the FMI 2.0 C ABI with their standard signatures.
+    unsafe {
+        let instantiate: Symbol<Instantiate> = lib.get(b"fmi2Instantiate").unwrap();
+        let setup: Symbol<Setup> = lib.get(b"fmi2SetupExperiment").unwrap();
+        let enter: Symbol<Plain> = lib.get(b"fmi2EnterInitializationMode").unwrap();
+        let exit: Symbol<Plain> = lib.get(b"fmi2ExitInitializationMode").unwrap();
+        let set_int: Symbol<Integers> = lib.get(b"fmi2SetInteger").unwrap();
+        let set_real: Symbol<unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> c_int> =
+            lib.get(b"fmi2SetReal").unwrap();
+        let get_real: Symbol<Reals> = lib.get(b"fmi2GetReal").unwrap();
+        let step: Symbol<Step> = lib.get(b"fmi2DoStep").unwrap();
+        let free: Symbol<Free> = lib.get(b"fmi2FreeInstance").unwrap();
+        let (name, id) = (CString::new("bench").unwrap(), CString::new(guid()).unwrap());
+        let cb = &*callbacks as *const _ as *const c_void;
+        let inst = instantiate(name.as_ptr(), 1, id.as_ptr(), std::ptr::null(), cb, 0, 0);
+        assert!(!inst.is_null());
+        setup(inst, 0, 0.0, 0.0, 0, 0.0);
+        set_int(inst, &vr("nModes"), 1, &modes); // (the null FMU refuses: no matter)
+        enter(inst);
+        assert_eq!(exit(inst), 0);
+        let f_z = vr("F_z");
+        let outs = [vr("tip.w"), vr("tip.w_ddot"), vr("root.M"), vr("root.strain")];
+        let mut values = [0.0; 4];
+        let (h, mut t) = (1e-3, 0.0f64);
+        c.bench_function(&format!("fmu_step/set_step_get4/{label}"), |b| {
+            b.iter(|| {
+                let force = 1e3 * t; // any changing load
+                set_real(inst, &f_z, 1, &force);
+                step(inst, t, h, 1);
+                t += h;
+                get_real(inst, outs.as_ptr(), 4, values.as_mut_ptr());
+                black_box(values[0])
+            })
+        });
+        free(inst);
     }
-    group.finish();
+}
+
+fn bench(c: &mut Criterion) {
+    let (boom, null) = (library(), null_library());
+    bench_library(c, &null, "null FMU", 4);
+    for modes in [4, 10] {
+        bench_library(c, &boom, &format!("TailBoom, {modes} modes"), modes);
+    }
 }
 
 criterion_group! {

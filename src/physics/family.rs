@@ -54,7 +54,7 @@ pub struct Family {
     rotor: RotorDrive,
     /// e^{i m θ(t)} for m = 0…N: the rotor harmonics' phasors now.
     phasors: Vec<Complex64>,
-    /// Constant (m = 0) part of the rotor load's modal force, per mode.
+    /// Constant (m = 0) part of the rotor load's modal force, per mode (0 without a rotor).
     rotor_mean: Vec<f64>,
     /// Whether any load rate is non-zero (first-order hold active).
     ramping: bool,
@@ -97,7 +97,8 @@ impl Family {
     /// At rest at `time` with no external load.
     pub fn new(basis: Arc<Basis>, rotor: RotorDrive, time: f64) -> Family {
         let n = basis.modes.len();
-        let rotor_mean = rotor.amplitudes.iter().map(|a| a.first().copied().unwrap_or(0.0)).collect();
+        let mean = |n: usize| rotor.amplitudes.get(n).and_then(|a| a.first().copied()).unwrap_or(0.0);
+        let rotor_mean = (0..n).map(mean).collect();
         let state = FamilyState { q: vec![0.0; n], q_dot: vec![0.0; n], ..FamilyState::default() };
         let mut family = Family {
             idle: rotor.harmonics.is_empty(),
@@ -321,8 +322,7 @@ impl Family {
         let rotor_phasors = self.phasors.get(1..).unwrap_or(&[]);
         let harmonics = rotor_phasors.len();
         let state = &mut self.state;
-        let rotor_mean = self.rotor_mean.iter().chain(std::iter::repeat(&0.0));
-        let inputs = cache.modes.iter().zip(&self.force.modal).zip(&self.force_rate.modal).zip(rotor_mean);
+        let inputs = cache.modes.iter().zip(&self.force.modal).zip(&self.force_rate.modal).zip(&self.rotor_mean);
         let states = state.q.iter_mut().zip(state.q_dot.iter_mut());
         for (n, ((((c, &f), &f1), &mean), (x, v))) in inputs.zip(states).enumerate() {
             let f0 = f + mean;

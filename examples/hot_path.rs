@@ -1,0 +1,50 @@
+//! A native master's communication step on the built FMU library, for
+//! callgrind: `valgrind --tool=callgrind target/release/examples/hot_path
+//! [ITERATIONS]`, then `callgrind_annotate --inclusive=yes` gives the
+//! instructions per part (fmi2SetReal, fmi2DoStep, fmi2GetReal) per step.
+
+use libloading::{Library, Symbol};
+use std::ffi::{c_char, c_int, c_void, CString};
+use tailboom::fmi::variables::by_name;
+use tailboom::fmi::xml::guid;
+
+type Component = *mut c_void;
+type Instantiate =
+    unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const c_void, c_int, c_int) -> Component;
+
+fn main() {
+    let iterations: usize = std::env::args().nth(1).map_or(100_000, |a| a.parse().expect("a count"));
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/target/release/libtailboom.so");
+    let vr = |name: &str| by_name(name).expect(name).vr;
+    let callbacks = Box::new(fmi::fmi2::CallbackFunctions::default());
+    // SAFETY: our own FMU binary, and symbols of the FMI 2.0 C ABI with their standard signatures.
+    unsafe {
+        let lib = Library::new(path).expect("build it first: cargo build --release --lib");
+        let instantiate: Symbol<Instantiate> = lib.get(b"fmi2Instantiate").unwrap();
+        let plain = |name: &[u8]| -> Symbol<unsafe extern "C" fn(Component) -> c_int> { lib.get(name).unwrap() };
+        let setup: Symbol<unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int> =
+            lib.get(b"fmi2SetupExperiment").unwrap();
+        let set_real: Symbol<unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> c_int> =
+            lib.get(b"fmi2SetReal").unwrap();
+        let get_real: Symbol<unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> c_int> =
+            lib.get(b"fmi2GetReal").unwrap();
+        let step: Symbol<unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int> = lib.get(b"fmi2DoStep").unwrap();
+        let (name, id) = (CString::new("hot-path").unwrap(), CString::new(guid()).unwrap());
+        let inst = instantiate(name.as_ptr(), 1, id.as_ptr(), std::ptr::null(), &*callbacks as *const _ as _, 0, 0);
+        assert!(!inst.is_null());
+        setup(inst, 0, 0.0, 0.0, 0, 0.0);
+        plain(b"fmi2EnterInitializationMode")(inst);
+        assert_eq!(plain(b"fmi2ExitInitializationMode")(inst), 0);
+        let f_z = vr("F_z");
+        let outs = [vr("tip.w"), vr("tip.w_ddot"), vr("root.M"), vr("root.strain")];
+        let (mut values, h, mut sum) = ([0.0; 4], 1e-3, 0.0);
+        for k in 0..iterations {
+            let t = k as f64 * h;
+            set_real(inst, &f_z, 1, &(1e3 * t));
+            step(inst, t, h, 1);
+            get_real(inst, outs.as_ptr(), 4, values.as_mut_ptr());
+            sum += values[0];
+        }
+        println!("{iterations} steps, sum of tip.w {sum:e}");
+    }
+}
