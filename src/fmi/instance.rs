@@ -631,8 +631,8 @@ fn build(model: &Model, values: &[Option<Value>], start: f64, loads: &[Loads; 3]
 /// Whether the modal state (and the loads, if ramped) stayed finite. Held
 /// loads need no check: inputs are checked when set.
 fn finite_state(sim: &Simulation) -> bool {
-    Plane::ALL.iter().all(|&p| {
-        let family = sim.family(p);
+    // An idle family did not move: only the others can have overflowed.
+    Plane::ALL.iter().map(|&p| sim.family(p)).filter(|f| !f.is_idle()).all(|family| {
         let state = family.state();
         let l = &state.loads;
         let loads = || l.strips.iter().chain([&l.total, &l.tip]).chain(&l.root_motion);

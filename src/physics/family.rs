@@ -128,6 +128,11 @@ impl Family {
         &self.state
     }
 
+    /// At rest, unloaded and undriven: its step costs nothing.
+    pub fn is_idle(&self) -> bool {
+        self.idle
+    }
+
     /// Whether load rates are set (first-order hold over the next steps).
     pub fn is_ramping(&self) -> bool {
         self.ramping
