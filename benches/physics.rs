@@ -32,14 +32,7 @@ fn real_boom_modes(c: &mut Criterion) {
     let mut group = c.benchmark_group("step real boom");
     for modes in [4, 10] {
         group.bench_with_input(BenchmarkId::new("F_z", modes), &modes, |b, &n| {
-            let mut s = Simulation::new(real_boom(n)).unwrap();
-            let mut total = 0.0;
-            b.iter(|| {
-                total += 1.0;
-                s.vertical_mut().set_point_loads(black_box(total), 0.0);
-                s.step(H);
-                black_box(s.vertical().tip_deflection())
-            })
+            point_loads(b, Simulation::new(real_boom(n)).unwrap())
         });
         group.bench_with_input(BenchmarkId::new("F_z and root.a_z", modes), &modes, |b, &n| {
             let mut s = Simulation::new(real_boom(n)).unwrap();
@@ -55,19 +48,21 @@ fn real_boom_modes(c: &mut Criterion) {
     group.finish();
 }
 
+/// A new F_z every step, then the step and a tip read.
+fn point_loads(b: &mut criterion::Bencher, mut s: Simulation) {
+    let mut total = 0.0;
+    b.iter(|| {
+        total += 1.0;
+        s.vertical_mut().set_point_loads(black_box(total), 0.0);
+        s.step(H);
+        black_box(s.vertical().tip_deflection())
+    })
+}
+
 fn steps(c: &mut Criterion) {
     let mut group = c.benchmark_group("step");
     for modes in [1, 4, 10] {
-        group.bench_with_input(BenchmarkId::new("F_z", modes), &modes, |b, &n| {
-            let mut s = sim(n, false);
-            let mut total = 0.0;
-            b.iter(|| {
-                total += 1.0;
-                s.vertical_mut().set_point_loads(black_box(total), 0.0);
-                s.step(H);
-                black_box(s.vertical().tip_deflection())
-            })
-        });
+        group.bench_with_input(BenchmarkId::new("F_z", modes), &modes, |b, &n| point_loads(b, sim(n, false)));
         group.bench_with_input(BenchmarkId::new("strips", modes), &modes, |b, &n| {
             let mut s = sim(n, false);
             let mut loads = Loads { strips: [1.0; 20], ..Loads::default() };

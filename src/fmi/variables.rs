@@ -661,33 +661,13 @@ fn tail_rotor(b: &mut Builder) {
 }
 
 fn inputs(b: &mut Builder) {
-    let v = b.push(
-        "F_z",
-        Kind::Real,
-        Role::Input(Input { plane: Plane::Vertical, load: Load::Total }),
-        "Total vertical load on the boom (up positive), spread by loadShape",
-    );
-    v.unit = Some("N");
-    v.start = Some(Value::Real(0.0));
+    let v = Plane::Vertical;
+    input(b, "F_z", "N", v, Load::Total, "Total vertical load on the boom (up positive), spread by loadShape");
     for i in 0..STRIPS {
         let doc = format!("Vertical load per length on strip {} of 20, x in [{}L/20, {}L/20]", i + 1, i, i + 1);
-        let v = b.push(
-            format!("q_z[{}]", i + 1),
-            Kind::Real,
-            Role::Input(Input { plane: Plane::Vertical, load: Load::Strip(i) }),
-            doc,
-        );
-        v.unit = Some("N/m");
-        v.start = Some(Value::Real(0.0));
+        input(b, format!("q_z[{}]", i + 1), "N/m", v, Load::Strip(i), doc);
     }
-    let v = b.push(
-        "F_tip_z",
-        Kind::Real,
-        Role::Input(Input { plane: Plane::Vertical, load: Load::Tip }),
-        "Vertical point force at the boom tip (up positive)",
-    );
-    v.unit = Some("N");
-    v.start = Some(Value::Real(0.0));
+    input(b, "F_tip_z", "N", v, Load::Tip, "Vertical point force at the boom tip (up positive)");
 }
 
 fn outputs(b: &mut Builder) {
@@ -971,22 +951,11 @@ fn real_boom(b: &mut Builder) {
 }
 
 fn root_motion_inputs(b: &mut Builder) {
-    let v = b.push(
-        "root.a_z",
-        Kind::Real,
-        Role::Input(Input { plane: Plane::Vertical, load: Load::RootAcceleration }),
-        "Vertical acceleration of the root attachment (the fuselage's motion), up positive",
-    );
-    v.unit = Some("m/s2");
-    v.start = Some(Value::Real(0.0));
-    let v = b.push(
-        "root.alpha",
-        Kind::Real,
-        Role::Input(Input { plane: Plane::Vertical, load: Load::RootAngular }),
-        "Angular (pitch) acceleration of the root attachment, positive raising the tip",
-    );
-    v.unit = Some("rad/s2");
-    v.start = Some(Value::Real(0.0));
+    let v = Plane::Vertical;
+    let doc = "Vertical acceleration of the root attachment (the fuselage's motion), up positive";
+    input(b, "root.a_z", "m/s2", v, Load::RootAcceleration, doc);
+    let doc = "Angular (pitch) acceleration of the root attachment, positive raising the tip";
+    input(b, "root.alpha", "rad/s2", v, Load::RootAngular, doc);
 }
 
 fn set_mass<const K: usize>(c: &mut BoomConfig, v: Value) -> Result<(), ParamError> {
