@@ -51,7 +51,13 @@ pub struct Elements {
     pub order: usize,
     /// ρ(x̄) = Σ density[i] x̄ⁱ.
     pub density: Vec<f64>,
+    /// Gauss–Legendre rules: exact for polynomials of φ's degree times ρ, and
+    /// with extra points for a smooth (trigonometric) weight.
+    rules: [GaussLegendre; 2],
 }
+
+/// Gauss points beyond exactness for polynomials, where the weight is a sine.
+const SMOOTH_EXTRA: usize = 12;
 
 impl Elements {
     /// Local functions per element: the end functions and (p − 1) bubbles.
@@ -94,14 +100,14 @@ impl ElementMode {
             1 => &basis.slope,
             _ => &basis.curvature,
         };
-        c.iter().zip(values).map(|(c, v)| c * v).sum::<f64>() / jacobian.powi(k as i32)
+        c.iter().zip(values.iter()).map(|(c, v)| c * v).sum::<f64>() / jacobian.powi(k as i32)
     }
 
-    /// ∫_a^b g(x̄) φ(x̄) dx̄ by Gauss–Legendre on each element piece, with
-    /// `extra` points beyond what integrates polynomials of φ's degree.
-    pub fn integrate(&self, a: f64, b: f64, extra: usize, g: impl Fn(f64) -> f64) -> f64 {
+    /// ∫_a^b g(x̄) φ(x̄) dx̄ by Gauss–Legendre on each element piece: exact
+    /// for a polynomial g of degree ≤ 4, to round-off for a `smooth` one.
+    pub fn integrate(&self, a: f64, b: f64, smooth: bool, g: impl Fn(f64) -> f64) -> f64 {
         let el = &self.elements;
-        let rule = GaussLegendre::new(el.order + 4 + extra).expect("at least 2 points");
+        let rule = &el.rules[usize::from(smooth)];
         let mut sum = 0.0;
         for (e, w) in el.nodes.windows(2).enumerate() {
             let (lo, hi) = (w[0].max(a), w[1].min(b));
@@ -113,18 +119,49 @@ impl ElementMode {
             sum += rule.integrate(lo, hi, |x| {
                 let xi = (2.0 * x - w[0] - w[1]) / (w[1] - w[0]);
                 let basis = Basis::at(el.operator, xi, el.order, jacobian);
-                g(x) * c.iter().zip(&basis.value).map(|(c, v)| c * v).sum::<f64>()
+                g(x) * c.iter().zip(basis.value.iter()).map(|(c, v)| c * v).sum::<f64>()
             });
         }
         sum
     }
 }
 
+/// Highest bubble order the fixed-size rows below hold.
+pub const MAX_ORDER: usize = 28;
+
+/// A short row of numbers on the stack: the basis is evaluated at every
+/// quadrature point of every projection, and must not allocate.
+#[derive(Clone, Copy)]
+struct Row {
+    v: [f64; MAX_ORDER + 4],
+    n: usize,
+}
+
+impl Row {
+    fn of(values: &[f64]) -> Row {
+        let mut row = Row { v: [0.0; MAX_ORDER + 4], n: 0 };
+        values.iter().for_each(|x| row.push(*x));
+        row
+    }
+
+    fn push(&mut self, x: f64) {
+        self.v[self.n] = x;
+        self.n += 1;
+    }
+}
+
+impl std::ops::Deref for Row {
+    type Target = [f64];
+    fn deref(&self) -> &[f64] {
+        &self.v[..self.n]
+    }
+}
+
 /// The local functions at one ξ: values, and derivatives in ξ.
 struct Basis {
-    value: Vec<f64>,
-    slope: Vec<f64>,
-    curvature: Vec<f64>,
+    value: Row,
+    slope: Row,
+    curvature: Row,
 }
 
 impl Basis {
@@ -139,9 +176,9 @@ impl Basis {
     /// which vanish at both ends.
     fn rod(xi: f64, order: usize) -> Basis {
         let (p, dp) = legendre_with_slopes(xi, order);
-        let mut value = vec![0.5 * (1.0 - xi), 0.5 * (1.0 + xi)];
-        let mut slope = vec![-0.5, 0.5];
-        let mut curvature = vec![0.0, 0.0];
+        let mut value = Row::of(&[0.5 * (1.0 - xi), 0.5 * (1.0 + xi)]);
+        let mut slope = Row::of(&[-0.5, 0.5]);
+        let mut curvature = Row::of(&[0.0, 0.0]);
         for k in 2..=order {
             value.push((p[k] - p[k - 2]) / (2.0 * k as f64 - 1.0));
             slope.push(p[k - 1]);
@@ -156,11 +193,19 @@ impl Basis {
         let p = legendre(xi, order + 2);
         let j = jacobian;
         let (x2, x3) = (xi * xi, xi * xi * xi);
-        let mut value = vec![(2.0 - 3.0 * xi + x3) / 4.0, j * (1.0 - xi - x2 + x3) / 4.0];
-        value.extend([(2.0 + 3.0 * xi - x3) / 4.0, j * (-1.0 - xi + x2 + x3) / 4.0]);
-        let mut slope = vec![(-3.0 + 3.0 * x2) / 4.0, j * (-1.0 - 2.0 * xi + 3.0 * x2) / 4.0];
-        slope.extend([(3.0 - 3.0 * x2) / 4.0, j * (-1.0 + 2.0 * xi + 3.0 * x2) / 4.0]);
-        let mut curvature = vec![1.5 * xi, j * (-2.0 + 6.0 * xi) / 4.0, -1.5 * xi, j * (2.0 + 6.0 * xi) / 4.0];
+        let mut value = Row::of(&[
+            (2.0 - 3.0 * xi + x3) / 4.0,
+            j * (1.0 - xi - x2 + x3) / 4.0,
+            (2.0 + 3.0 * xi - x3) / 4.0,
+            j * (-1.0 - xi + x2 + x3) / 4.0,
+        ]);
+        let mut slope = Row::of(&[
+            (-3.0 + 3.0 * x2) / 4.0,
+            j * (-1.0 - 2.0 * xi + 3.0 * x2) / 4.0,
+            (3.0 - 3.0 * x2) / 4.0,
+            j * (-1.0 + 2.0 * xi + 3.0 * x2) / 4.0,
+        ]);
+        let mut curvature = Row::of(&[1.5 * xi, j * (-2.0 + 6.0 * xi) / 4.0, -1.5 * xi, j * (2.0 + 6.0 * xi) / 4.0]);
         for k in 2..=order {
             let kf = k as f64;
             let upper = (p[k + 2] - p[k]) / (2.0 * kf + 3.0);
@@ -174,8 +219,8 @@ impl Basis {
 }
 
 /// P_0(ξ)…P_n(ξ) by the three-term recurrence.
-fn legendre(xi: f64, n: usize) -> Vec<f64> {
-    let mut p = vec![1.0, xi];
+fn legendre(xi: f64, n: usize) -> Row {
+    let mut p = Row::of(&[1.0, xi]);
     for k in 1..n {
         let kf = k as f64;
         p.push(((2.0 * kf + 1.0) * xi * p[k] - kf * p[k - 1]) / (kf + 1.0));
@@ -184,9 +229,9 @@ fn legendre(xi: f64, n: usize) -> Vec<f64> {
 }
 
 /// P_k(ξ) and P_k′(ξ), k = 0…n, with P′_{k+1} = P′_{k−1} + (2k + 1) P_k.
-fn legendre_with_slopes(xi: f64, n: usize) -> (Vec<f64>, Vec<f64>) {
+fn legendre_with_slopes(xi: f64, n: usize) -> (Row, Row) {
     let p = legendre(xi, n.max(1));
-    let mut dp = vec![0.0, 1.0];
+    let mut dp = Row::of(&[0.0, 1.0]);
     for k in 1..n {
         dp.push(dp[k - 1] + (2 * k + 1) as f64 * p[k]);
     }
@@ -263,7 +308,10 @@ fn partition(layout: &Layout, mesh: Mesh) -> Elements {
             }
         }));
     }
-    Elements { operator: layout.operator, nodes, order: mesh.order.max(2), density: layout.density.clone() }
+    let order = mesh.order.clamp(2, MAX_ORDER);
+    let rule = |n: usize| GaussLegendre::new(n).expect("at least 2 points");
+    let rules = [rule(order + 4), rule(order + 4 + SMOOTH_EXTRA)];
+    Elements { operator: layout.operator, nodes, order, density: layout.density.clone(), rules }
 }
 
 /// Global numbering: in bending (w, w′) at each node, w(0) = 0 always and
@@ -315,7 +363,7 @@ impl Dofs {
 fn assemble(layout: &Layout, el: &Elements, dofs: &Dofs) -> (DMatrix<f64>, DMatrix<f64>) {
     let n = dofs.count;
     let (mut k, mut m) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
-    let rule = GaussLegendre::new(el.order + 4).expect("at least 2 points");
+    let rule = &el.rules[0];
     for (e, w) in el.nodes.windows(2).enumerate() {
         let jacobian = 0.5 * (w[1] - w[0]);
         for &(xi, weight) in rule.as_node_weight_pairs() {

@@ -17,9 +17,6 @@ pub enum Shape {
     Numerical(ElementMode),
 }
 
-/// Gauss points beyond exactness for polynomials, where the weight is a sine.
-const SINE_EXTRA: usize = 12;
-
 impl Shape {
     /// φ(x̄).
     pub fn value(&self, x: f64) -> f64 {
@@ -53,7 +50,7 @@ impl Shape {
         match self {
             Shape::Cantilever(s) => s.integral(a, b),
             Shape::Twist(beta) => SQRT_2 * ((beta * a).cos() - (beta * b).cos()) / beta,
-            Shape::Numerical(s) => s.integrate(a, b, 0, |_| 1.0),
+            Shape::Numerical(s) => s.integrate(a, b, false, |_| 1.0),
         }
     }
 
@@ -66,7 +63,7 @@ impl Shape {
                 let sinc = |w: f64| w.sin() / w;
                 0.25 * PI * SQRT_2 * (sinc(PI - b) - sinc(PI + b))
             }
-            Shape::Numerical(s) => s.integrate(0.0, 1.0, SINE_EXTRA, |x| 0.5 * PI * (PI * x).sin()),
+            Shape::Numerical(s) => s.integrate(0.0, 1.0, true, |x| 0.5 * PI * (PI * x).sin()),
         }
     }
 
@@ -74,7 +71,7 @@ impl Shape {
     pub fn mass_integral(&self, s: f64) -> f64 {
         match self {
             Shape::Cantilever(_) | Shape::Twist(_) => self.integral(s, 1.0),
-            Shape::Numerical(m) => m.integrate(s, 1.0, 0, |x| m.elements.density(x)),
+            Shape::Numerical(m) => m.integrate(s, 1.0, false, |x| m.elements.density(x)),
         }
     }
 
@@ -89,7 +86,7 @@ impl Shape {
             }
             // √2 [−(x̄ − s) cos βx̄/β + sin βx̄/β²]_s^1
             Shape::Twist(b) => SQRT_2 * (-(1.0 - s) * b.cos() / b + (b.sin() - (b * s).sin()) / (b * b)),
-            Shape::Numerical(m) => m.integrate(s, 1.0, 0, |x| (x - s) * m.elements.density(x)),
+            Shape::Numerical(m) => m.integrate(s, 1.0, false, |x| (x - s) * m.elements.density(x)),
         }
     }
 }
