@@ -339,10 +339,6 @@ unsafe fn set<T: Copy>(
     })
 }
 
-fn real_of(v: Value) -> f64 {
-    v.as_f64()
-}
-
 fn integer_of(v: Value) -> c_int {
     match v {
         Value::Integer(i) => i,
@@ -356,7 +352,11 @@ fn boolean_of(v: Value) -> c_int {
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const u32, n: usize, value: *mut fmi2Real) -> fmi2Status {
-    unsafe { get(c, Call::GetReal, Kind::Real, vr, n, value, real_of) }
+    guarded(c, Call::GetReal, |inst| {
+        // SAFETY: FMI passes `n` value references and `n` writable values.
+        let (vrs, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(value, n, "value")?) };
+        inst.get_reals(vrs, out)
+    })
 }
 
 #[no_mangle]

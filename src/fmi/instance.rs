@@ -260,6 +260,29 @@ impl Instance {
         }
     }
 
+    /// fmi2GetReal's common case, outputs of a built boom, straight into the
+    /// master's array; anything else (and every refusal) takes [`Instance::get`].
+    pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
+        if let Some(sim) = &self.sim {
+            let table = self.model.table();
+            let mut fast = true;
+            for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+                match table.get(*vr as usize).map(|v| (v.kind, v.role)) {
+                    Some((Kind::Real, Role::Output(o))) => *slot = readout::output(sim, o),
+                    _ => fast = false,
+                }
+                if !(fast && slot.is_finite()) {
+                    fast = false;
+                    break;
+                }
+            }
+            if fast {
+                return Ok(());
+            }
+        }
+        self.get(vrs, Kind::Real, |i, v| out[i] = v.as_f64())
+    }
+
     /// Reads variables of one kind, handing each to `put(index, value)`.
     pub fn get(&mut self, vrs: &[u32], kind: Kind, mut put: impl FnMut(usize, Value)) -> Outcome {
         let computed = |vr: &u32| {
