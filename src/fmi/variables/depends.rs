@@ -1,0 +1,122 @@
+//! Which knowns each initial unknown depends on.
+
+use super::*;
+
+impl Depends {
+    /// Names of the knowns this initial unknown depends on.
+    pub fn names(self) -> Vec<&'static str> {
+        const DIAMETER: &[&str] = &["D1", "D2", "gamma", "taper"];
+        const SECTION: &[&str] = &["delta", "delta_s", "L_s", "N_s", "paperSection"];
+        const MASS: &[&str] = &["rho_b", "m_c"];
+        const ROTOR: &[&str] = &["rotor.f", "rotor.N"];
+        const BEAM: &[&str] = &["L", "E", "paperRoots", "nModes", "loadShape"];
+        const ROTOR_LOAD: &[&str] =
+            &["q_inf", "S_F", "rotor.enabled", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3", "rotor.phase"];
+        const GAUGE_STATIONS: &[&str] = &["gauge[1].x", "gauge[2].x", "gauge[3].x", "gauge[4].x"];
+        let groups: Vec<&[&str]> = match self {
+            Depends::Nothing => vec![],
+            Depends::Diameter => vec![DIAMETER],
+            Depends::Inertia => vec![DIAMETER, SECTION],
+            Depends::Mass => vec![DIAMETER, SECTION, MASS],
+            Depends::Rigidity => vec![DIAMETER, SECTION, &["E"]],
+            Depends::TorsionRigidity => vec![DIAMETER, &["delta", "G"]],
+            Depends::TimeScale => vec![&["L"], DIAMETER, SECTION, MASS, &["E"]],
+            Depends::BladeFrequency => vec![&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR],
+            Depends::Frequencies(plane) => vec![&["L"], DIAMETER, SECTION, MASS, family(plane)],
+            Depends::TotalMass => vec![DIAMETER, SECTION, MASS, &TOTAL_MASS[..]],
+            Depends::Loads(planes) => {
+                let mut g = vec![DIAMETER, SECTION, MASS, BEAM];
+                g.extend(planes.iter().map(|&p| family(p)));
+                if planes.contains(&Plane::Vertical) {
+                    g.extend([ROTOR, ROTOR_LOAD]);
+                }
+                if planes.iter().any(|&p| p != Plane::Torsion) {
+                    g.push(GAUGE_STATIONS);
+                }
+                g
+            }
+            Depends::RotorLoad => vec![
+                &["L", "q_inf", "S_F", "rotor.f", "rotor.N", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3"],
+                &["rotor.phase"],
+            ],
+            Depends::TailRotor => vec![&[
+                "tailRotor.thrust",
+                "tailRotor.f",
+                "tailRotor.N",
+                "tailRotor.a1",
+                "tailRotor.a2",
+                "tailRotor.phase",
+                "tailRotor.height",
+            ]],
+        };
+        let mut names: Vec<&str> = groups.iter().flat_map(|g| g.iter().copied()).collect();
+        names.sort_unstable();
+        names.dedup();
+        if let Depends::Loads(planes) = self {
+            let fed = |v: &&Variable| matches!(v.role, Role::Input(i) if planes.contains(&i.plane));
+            names.extend(table().iter().filter(fed).map(|v| v.name.as_str()));
+        }
+        names
+    }
+}
+
+/// The parameters that make a family's modes, beyond the section.
+pub(super) fn family(plane: Plane) -> &'static [&'static str] {
+    const VERTICAL: &[&str] = &[
+        "E",
+        "paperRoots",
+        "nModes",
+        "mass[1].m",
+        "mass[1].x",
+        "mass[1].J",
+        "mass[2].m",
+        "mass[2].x",
+        "mass[2].J",
+        "mass[3].m",
+        "mass[3].x",
+        "mass[3].J",
+        "mass[4].m",
+        "mass[4].x",
+        "mass[4].J",
+        "root.compliance",
+    ];
+    const LATERAL: &[&str] = &[
+        "E",
+        "paperRoots",
+        "nModes",
+        "mass[1].m",
+        "mass[1].x",
+        "mass[1].J",
+        "mass[2].m",
+        "mass[2].x",
+        "mass[2].J",
+        "mass[3].m",
+        "mass[3].x",
+        "mass[3].J",
+        "mass[4].m",
+        "mass[4].x",
+        "mass[4].J",
+        "root.complianceLat",
+    ];
+    const TORSION: &[&str] = &[
+        "G",
+        "nModesTorsion",
+        "mass[1].x",
+        "mass[1].Jx",
+        "mass[2].x",
+        "mass[2].Jx",
+        "mass[3].x",
+        "mass[3].Jx",
+        "mass[4].x",
+        "mass[4].Jx",
+        "root.complianceTorsion",
+    ];
+    match plane {
+        Plane::Vertical => VERTICAL,
+        Plane::Lateral => LATERAL,
+        Plane::Torsion => TORSION,
+    }
+}
+
+/// What m_total depends on beyond the section.
+pub(super) const TOTAL_MASS: [&str; 5] = ["L", "mass[1].m", "mass[2].m", "mass[3].m", "mass[4].m"];

@@ -1,0 +1,457 @@
+//! The one table of the FMU's variables. Value references, names, units,
+//! start values, causality, dependencies, the get/set dispatch and the
+//! generated modelDescription.xml all come from here. The rows are built
+//! in groups, each in a file of its own: the paper's boom, the RotorLoad
+//! model, the real boom, the three axes, and the Model Exchange states.
+
+use super::model::TAIL_BOOM;
+use crate::error::ParamError;
+use crate::physics::boom::{BoomConfig, MAX_MODES};
+use crate::physics::load::Loads;
+use crate::physics::load::{LoadShape, STRIPS};
+use crate::physics::modes::Roots;
+use crate::physics::structure::{Plane, GAUGES, MASSES};
+
+/// FMI base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+}
+
+/// A value of any [`Kind`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+impl Value {
+    pub fn kind(self) -> Kind {
+        match self {
+            Value::Real(_) => Kind::Real,
+            Value::Integer(_) => Kind::Integer,
+            Value::Boolean(_) => Kind::Boolean,
+        }
+    }
+
+    /// The value as a number, for messages and numeric parameters.
+    pub fn as_f64(self) -> f64 {
+        match self {
+            Value::Real(v) => v,
+            Value::Integer(v) => v.into(),
+            Value::Boolean(v) => f64::from(u8::from(v)),
+        }
+    }
+}
+
+/// Which load of a family an input sets.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Load {
+    /// `F_z`, `F_y`: a total force spread by `loadShape`.
+    Total,
+    /// `q_z[i]`, `q_y[i]`, `t_x[i]`: per length on strip i.
+    Strip(usize),
+    /// `F_tip_z`, `F_tip_y`, `T_tip`.
+    Tip,
+    /// The root's acceleration: `root.a_z`, `root.a_y`, `root.alpha_x`.
+    RootAcceleration,
+    /// The root's angular acceleration in a bending plane: `root.alpha`, `root.alpha_lat`.
+    RootAngular,
+}
+
+impl Load {
+    pub fn of(self, loads: &Loads) -> f64 {
+        match self {
+            Load::Total => loads.total,
+            Load::Tip => loads.tip,
+            Load::Strip(i) => loads.strips[i],
+            Load::RootAcceleration => loads.root_motion[0],
+            Load::RootAngular => loads.root_motion[1],
+        }
+    }
+
+    pub fn set(self, loads: &mut Loads, value: f64) {
+        match self {
+            Load::Total => loads.total = value,
+            Load::Tip => loads.tip = value,
+            Load::Strip(i) => loads.strips[i] = value,
+            Load::RootAcceleration => loads.root_motion[0] = value,
+            Load::RootAngular => loads.root_motion[1] = value,
+        }
+    }
+}
+
+/// An external load input: a load of one family.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Input {
+    pub plane: Plane,
+    pub load: Load,
+}
+
+/// Quantities computed from the simulated boom (and its rotor load).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Output {
+    /// Tip deflection, velocity, acceleration of a family (twist in torsion).
+    TipDeflection(Plane),
+    TipVelocity(Plane),
+    TipAcceleration(Plane),
+    /// Root loads of a family: in torsion the shear is the torque.
+    RootMoment(Plane),
+    RootShear(Plane),
+    RootStrain(Plane),
+    /// Bredt shear stress at the root, T/(2Aδ).
+    RootShearStress,
+    /// √(ε_z² + ε_lat²) at the root and at gauge k.
+    RootStrainMax,
+    GaugeStrainMax(usize),
+    RelativeDeflection,
+    Modal(usize),
+    StripDeflection(Plane, usize),
+    /// Bending moment and strain at gauge k.
+    GaugeMoment(Plane, usize),
+    GaugeStrain(Plane, usize),
+    /// RotorLoad: the total rotor load and its per-strip average, the tail
+    /// rotor's thrust and its torque.
+    RotorTotal,
+    RotorStrip(usize),
+    TailThrust,
+    TailTorque,
+}
+
+impl Output {
+    /// The continuous states the output reads (Model Exchange dependencies).
+    pub fn states(self) -> Vec<usize> {
+        let pos = |p: Plane| state_indices(p).0;
+        let vel = |p: Plane| state_indices(p).1;
+        let both = |p: Plane| pos(p).chain(vel(p)).collect::<Vec<_>>();
+        match self {
+            Output::TipDeflection(p) | Output::StripDeflection(p, _) => pos(p).collect(),
+            Output::RelativeDeflection => pos(Plane::Vertical).collect(),
+            Output::TipVelocity(p) => vel(p).collect(),
+            Output::Modal(n) => vec![n],
+            Output::TipAcceleration(p)
+            | Output::RootMoment(p)
+            | Output::RootShear(p)
+            | Output::RootStrain(p)
+            | Output::GaugeMoment(p, _)
+            | Output::GaugeStrain(p, _) => both(p),
+            Output::RootShearStress => both(Plane::Torsion),
+            Output::RootStrainMax | Output::GaugeStrainMax(_) => [both(Plane::Vertical), both(Plane::Lateral)].concat(),
+            Output::RotorTotal | Output::RotorStrip(_) | Output::TailThrust | Output::TailTorque => Vec::new(),
+        }
+    }
+
+    /// The families whose inputs feed through to the output within a step.
+    pub fn feedthrough(self) -> &'static [Plane] {
+        const BENDING: &[Plane] = &[Plane::Vertical, Plane::Lateral];
+        let one = single;
+        match self {
+            Output::TipAcceleration(p)
+            | Output::RootMoment(p)
+            | Output::RootShear(p)
+            | Output::RootStrain(p)
+            | Output::GaugeMoment(p, _)
+            | Output::GaugeStrain(p, _) => one(p),
+            Output::RootShearStress => &[Plane::Torsion],
+            Output::RootStrainMax | Output::GaugeStrainMax(_) => BENDING,
+            _ => &[],
+        }
+    }
+
+    /// Whether the output feeds through from the inputs within a step.
+    pub fn has_feedthrough(self) -> bool {
+        !self.feedthrough().is_empty()
+    }
+}
+
+/// Derived beam data (calculated parameters).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Derived {
+    Diameter,
+    MassPerLength,
+    Inertia,
+    Rigidity,
+    TorsionRigidity,
+    TimeScale,
+    BladeFrequency,
+    /// Natural frequency n of a family.
+    Frequency(Plane, usize),
+    TotalMass,
+}
+
+/// How a parameter value enters the [`BoomConfig`].
+pub type Apply = fn(&mut BoomConfig, Value) -> Result<(), ParamError>;
+
+/// What a variable is and where its value lives.
+#[derive(Clone, Copy)]
+pub enum Role {
+    /// A parameter; `tunable` ones may change in step mode.
+    Parameter {
+        apply: Apply,
+        tunable: bool,
+    },
+    Input(Input),
+    Output(Output),
+    Calculated(Derived),
+    /// A continuous state of Model Exchange (index into the state vector),
+    /// beyond the vertical q[n] outputs, which are states 0…9.
+    State(usize),
+    /// The time derivative of state i.
+    Derivative(usize),
+}
+
+/// The state-vector indices of family `plane`'s positions and velocities.
+pub fn state_indices(plane: Plane) -> (std::ops::Range<usize>, std::ops::Range<usize>) {
+    let first = 2 * MAX_MODES * plane as usize;
+    (first..first + MAX_MODES, first + MAX_MODES..first + 2 * MAX_MODES)
+}
+
+/// Which knowns an initial unknown depends on (ModelStructure/InitialUnknowns).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Depends {
+    Nothing,
+    Diameter,
+    Inertia,
+    Mass,
+    Rigidity,
+    TimeScale,
+    BladeFrequency,
+    TorsionRigidity,
+    Frequencies(Plane),
+    TotalMass,
+    /// Outputs with feedthrough from the inputs of these families.
+    Loads(&'static [Plane]),
+    /// RotorLoad's outputs: its own parameters.
+    RotorLoad,
+    TailRotor,
+}
+
+/// One row of the table.
+#[derive(Clone)]
+pub struct Variable {
+    pub vr: u32,
+    pub name: String,
+    pub kind: Kind,
+    pub role: Role,
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    pub start: Option<Value>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: String,
+    pub depends: Depends,
+    /// For a state derivative: the value reference of its state.
+    pub derivative_of: Option<u32>,
+}
+
+impl Variable {
+    fn tunable(&mut self) -> &mut Self {
+        if let Role::Parameter { tunable, .. } = &mut self.role {
+            *tunable = true;
+        }
+        self
+    }
+
+    fn display(&mut self, unit: &'static str) -> &mut Self {
+        self.display_unit = Some(unit);
+        self
+    }
+
+    fn range(&mut self, min: f64, max: f64) -> &mut Self {
+        (self.min, self.max) = (Some(min), Some(max));
+        self
+    }
+
+    pub fn causality(&self) -> &'static str {
+        match self.role {
+            Role::Parameter { .. } => "parameter",
+            Role::Input(_) => "input",
+            Role::Output(_) => "output",
+            Role::Calculated(_) => "calculatedParameter",
+            Role::State(_) | Role::Derivative(_) => "local",
+        }
+    }
+
+    pub fn variability(&self) -> &'static str {
+        match self.role {
+            Role::Parameter { tunable: true, .. } => "tunable",
+            Role::Parameter { .. } | Role::Calculated(_) => "fixed",
+            Role::Input(_) | Role::Output(_) | Role::State(_) | Role::Derivative(_) => "continuous",
+        }
+    }
+
+    /// The `initial` attribute, where FMI 2.0 allows a choice.
+    pub fn initial(&self) -> Option<&'static str> {
+        match self.role {
+            Role::Parameter { .. } => Some("exact"),
+            Role::Output(_) | Role::Calculated(_) | Role::State(_) | Role::Derivative(_) => Some("calculated"),
+            Role::Input(_) => None,
+        }
+    }
+}
+
+/// TailBoom's table.
+pub fn table() -> &'static [Variable] {
+    TAIL_BOOM.table()
+}
+
+/// TailBoom's variable with value reference `vr`, if any.
+pub fn by_vr(vr: u32) -> Option<&'static Variable> {
+    TAIL_BOOM.by_vr(vr)
+}
+
+/// TailBoom's variable named `name`, if any.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    TAIL_BOOM.by_name(name)
+}
+
+/// Rows are pushed in value-reference order: vr = index.
+struct Builder(Vec<Variable>);
+
+impl Builder {
+    fn push(
+        &mut self,
+        name: impl Into<String>,
+        kind: Kind,
+        role: Role,
+        description: impl Into<String>,
+    ) -> &mut Variable {
+        let vr = self.0.len() as u32;
+        self.0.push(Variable {
+            vr,
+            name: name.into(),
+            kind,
+            role,
+            unit: None,
+            display_unit: None,
+            start: None,
+            min: None,
+            max: None,
+            description: description.into(),
+            depends: Depends::Nothing,
+            derivative_of: None,
+        });
+        self.0.last_mut().expect("just pushed")
+    }
+
+    fn real_parameter(
+        &mut self,
+        name: &str,
+        unit: Option<&'static str>,
+        start: f64,
+        apply: Apply,
+        doc: &str,
+    ) -> &mut Variable {
+        let v = self.push(name, Kind::Real, Role::Parameter { apply, tunable: false }, doc);
+        v.unit = unit;
+        v.start = Some(Value::Real(start));
+        v
+    }
+
+    fn parameter(&mut self, name: &str, start: Value, apply: Apply, doc: &str) -> &mut Variable {
+        let v = self.push(name, start.kind(), Role::Parameter { apply, tunable: false }, doc);
+        v.start = Some(start);
+        v
+    }
+
+    fn output(
+        &mut self,
+        name: impl Into<String>,
+        unit: &'static str,
+        display: Option<&'static str>,
+        out: Output,
+        doc: impl Into<String>,
+    ) {
+        let planes = out.feedthrough();
+        let depends = if planes.is_empty() { Depends::Nothing } else { Depends::Loads(planes) };
+        let v = self.push(name, Kind::Real, Role::Output(out), doc);
+        v.unit = Some(unit);
+        v.display_unit = display;
+        v.depends = depends;
+    }
+
+    fn calculated(
+        &mut self,
+        name: impl Into<String>,
+        unit: Option<&'static str>,
+        d: Derived,
+        depends: Depends,
+        doc: impl Into<String>,
+    ) {
+        let v = self.push(name, Kind::Real, Role::Calculated(d), doc);
+        v.unit = unit;
+        v.depends = depends;
+    }
+}
+
+fn real(v: Value) -> f64 {
+    match v {
+        Value::Real(x) => x,
+        other => other.as_f64(),
+    }
+}
+
+fn integer(v: Value) -> i32 {
+    match v {
+        Value::Integer(x) => x,
+        other => other.as_f64() as i32,
+    }
+}
+
+fn boolean(v: Value) -> bool {
+    matches!(v, Value::Boolean(true))
+}
+
+/// An integer parameter that must lie in `range`.
+fn checked(name: &'static str, v: Value, range: std::ops::RangeInclusive<i32>) -> Result<u32, ParamError> {
+    let n = integer(v);
+    let why = format!("must be an integer in {}…{}", range.start(), range.end());
+    ParamError::require(name, n.into(), range.contains(&n), &why)?;
+    Ok(n as u32)
+}
+
+/// TailBoom's variables.
+pub(super) fn tail_boom() -> Vec<Variable> {
+    let mut b = Builder(Vec::new());
+    geometry_parameters(&mut b);
+    model_parameters(&mut b);
+    enable_rotor(&mut b);
+    rotor_parameters(&mut b);
+    inputs(&mut b);
+    outputs(&mut b);
+    calculated(&mut b);
+    real_boom(&mut b);
+    three_axes(&mut b);
+    model_exchange(&mut b);
+    b.0
+}
+
+fn input(
+    b: &mut Builder,
+    name: impl Into<String>,
+    unit: &'static str,
+    plane: Plane,
+    load: Load,
+    doc: impl Into<String>,
+) {
+    let v = b.push(name, Kind::Real, Role::Input(Input { plane, load }), doc);
+    v.unit = Some(unit);
+    v.start = Some(Value::Real(0.0));
+}
+
+mod depends;
+mod exchange;
+mod paper;
+mod real_boom;
+mod rotor;
+mod three_axes;
+
+use exchange::{model_exchange, single};
+pub use exchange::{state_name, velocity};
+use paper::{calculated, enable_rotor, geometry_parameters, inputs, model_parameters, outputs, rotor_parameters};
+use real_boom::real_boom;
+pub(super) use rotor::rotor_load;
+use three_axes::three_axes;
