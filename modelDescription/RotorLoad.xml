@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorLoad" guid="{7a8d8d59-9919-7610-9a4c-5ee142286afb}" description="The main-rotor load on a helicopter tail boom of Batrakov et al. (2017), eq. (2): total and per-strip vertical load for TailBoom&apos;s inputs" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorLoad" guid="{d35b6cfc-4ac2-6089-18a3-239ae66cb144}" description="The main-rotor load on a helicopter tail boom of Batrakov et al. (2017), eq. (2): total and per-strip vertical load for TailBoom&apos;s inputs, and the tail rotor&apos;s thrust and torque" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorLoad" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">

@@ -1,4 +1,4 @@
-//! The FMI 2.0 Co-Simulation wrapper: the variable table, modelDescription.xml,
+//! The FMI 2.0 wrapper, Co-Simulation and Model Exchange: the variable table, modelDescription.xml,
 //! the model instance with its state machine, FMU states, and the C ABI.
 
 pub mod abi;

@@ -25,8 +25,9 @@ pub struct Model {
 
 pub static TAIL_BOOM: Model = Model {
     identifier: "TailBoom",
-    description: "Helicopter tail-boom vibrations: modal Euler-Bernoulli cantilever (Batrakov et al. 2017), \
-                  exact modal integration",
+    description: "Helicopter tail-boom vibrations: modal Euler-Bernoulli beam in vertical and lateral bending \
+                  and in torsion (Batrakov et al. 2017, with taper, concentrated masses, a flexible root and a \
+                  moving fuselage), exact modal integration",
     build: variables::tail_boom,
     table: OnceLock::new(),
     base: BoomConfig::default,
@@ -39,7 +40,7 @@ pub static TAIL_BOOM: Model = Model {
 pub static ROTOR_LOAD: Model = Model {
     identifier: "RotorLoad",
     description: "The main-rotor load on a helicopter tail boom of Batrakov et al. (2017), eq. (2): \
-                  total and per-strip vertical load for TailBoom's inputs",
+                  total and per-strip vertical load for TailBoom's inputs, and the tail rotor's thrust and torque",
     build: variables::rotor_load,
     table: OnceLock::new(),
     base: rotor_base,
