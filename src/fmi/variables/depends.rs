@@ -22,11 +22,11 @@ impl Depends {
             Depends::TorsionRigidity => vec![DIAMETER, &["delta", "G"]],
             Depends::TimeScale => vec![&["L"], DIAMETER, SECTION, MASS, &["E"]],
             Depends::BladeFrequency => vec![&["L"], DIAMETER, SECTION, MASS, &["E"], ROTOR],
-            Depends::Frequencies(plane) => vec![&["L"], DIAMETER, SECTION, MASS, family(plane)],
+            Depends::Frequencies(plane) => [vec![&["L"][..], DIAMETER, SECTION, MASS], family(plane).to_vec()].concat(),
             Depends::TotalMass => vec![DIAMETER, SECTION, MASS, &TOTAL_MASS[..]],
             Depends::Loads(planes) => {
                 let mut g = vec![DIAMETER, SECTION, MASS, BEAM];
-                g.extend(planes.iter().map(|&p| family(p)));
+                g.extend(planes.iter().flat_map(|&p| family(p)));
                 if planes.contains(&Plane::Vertical) {
                     g.extend([ROTOR, ROTOR_LOAD]);
                 }
@@ -60,9 +60,10 @@ impl Depends {
     }
 }
 
-/// The parameters that make a family's modes, beyond the section.
-pub(super) fn family(plane: Plane) -> &'static [&'static str] {
-    const VERTICAL: &[&str] = &[
+/// The parameters that make a family's modes, beyond the section: the
+/// masses the family feels, and its root compliance.
+pub(super) fn family(plane: Plane) -> [&'static [&'static str]; 2] {
+    const BENDING: &[&str] = &[
         "E",
         "paperRoots",
         "nModes",
@@ -78,25 +79,6 @@ pub(super) fn family(plane: Plane) -> &'static [&'static str] {
         "mass[4].m",
         "mass[4].x",
         "mass[4].J",
-        "root.compliance",
-    ];
-    const LATERAL: &[&str] = &[
-        "E",
-        "paperRoots",
-        "nModes",
-        "mass[1].m",
-        "mass[1].x",
-        "mass[1].J",
-        "mass[2].m",
-        "mass[2].x",
-        "mass[2].J",
-        "mass[3].m",
-        "mass[3].x",
-        "mass[3].J",
-        "mass[4].m",
-        "mass[4].x",
-        "mass[4].J",
-        "root.complianceLat",
     ];
     const TORSION: &[&str] = &[
         "G",
@@ -109,12 +91,11 @@ pub(super) fn family(plane: Plane) -> &'static [&'static str] {
         "mass[3].Jx",
         "mass[4].x",
         "mass[4].Jx",
-        "root.complianceTorsion",
     ];
     match plane {
-        Plane::Vertical => VERTICAL,
-        Plane::Lateral => LATERAL,
-        Plane::Torsion => TORSION,
+        Plane::Vertical => [BENDING, &["root.compliance"]],
+        Plane::Lateral => [BENDING, &["root.complianceLat"]],
+        Plane::Torsion => [TORSION, &["root.complianceTorsion"]],
     }
 }
 
