@@ -11,6 +11,7 @@ use crate::physics::structure::Plane;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use sha2::{Digest, Sha256};
+use std::collections::HashMap;
 
 /// Units: name, SI base exponents (kg, m, s, rad) and display units (name, factor).
 const UNITS: &[(&str, [i32; 4], &[(&str, f64)])] = &[
@@ -225,11 +226,18 @@ fn variable(x: &mut Xml, v: &Variable) {
 /// Outputs with the states they read and their feedthrough inputs; state
 /// derivatives with theirs (Model Exchange); initial unknowns with their knowns.
 fn structure(x: &mut Xml, table: &[Variable], exchange: bool) {
-    let index = |name: &str| table.iter().position(|v| v.name == name).map(|i| i + 1);
-    let state = |i: usize| -> usize {
-        let is = |v: &&Variable| matches!(v.role, Role::Output(Output::Modal(n)) | Role::State(n) if n == i);
-        table.iter().position(|v| is(&v)).expect("every state is a variable") + 1
-    };
+    // Indices (from 1) by name and by state number, looked up once.
+    let by_name: HashMap<&str, usize> = table.iter().enumerate().map(|(i, v)| (v.name.as_str(), i + 1)).collect();
+    let states: HashMap<usize, usize> = table
+        .iter()
+        .enumerate()
+        .filter_map(|(i, v)| match v.role {
+            Role::Output(Output::Modal(n)) | Role::State(n) => Some((n, i + 1)),
+            _ => None,
+        })
+        .collect();
+    let index = |name: &str| by_name.get(name).copied();
+    let state = |i: usize| -> usize { states[&i] };
     let inputs = |planes: &[Plane]| -> Vec<usize> {
         let fed = |v: &&Variable| matches!(v.role, Role::Input(input) if planes.contains(&input.plane));
         table.iter().filter(fed).map(|v| v.vr as usize + 1).collect()

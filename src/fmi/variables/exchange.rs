@@ -12,7 +12,8 @@ pub(super) fn model_exchange(b: &mut Builder) {
         b.push(name(i), Kind::Real, Role::State(i), doc).unit = Some(unit);
     }
     for i in 0..6 * MAX_MODES {
-        let state = b.0.iter().find(|v| v.name == name(i)).map(|v| v.vr);
+        let state_name = name(i);
+        let state = b.0.iter().find(|v| v.name == state_name).map(|v| v.vr);
         let doc = format!("Time derivative of {}", name(i));
         let plane = Plane::ALL[i / (2 * MAX_MODES)];
         let v = b.push(format!("der({})", name(i)), Kind::Real, Role::Derivative(i), doc);
