@@ -86,6 +86,10 @@ pub struct OutArgs {
 }
 
 fn main() -> std::process::ExitCode {
+    // Die quietly when the reader goes away (`tailboom modes | head`), as a
+    // Unix filter does, instead of panicking in println!.
+    // SAFETY: restoring the default action of a signal, before any thread starts.
+    unsafe { libc::signal(libc::SIGPIPE, libc::SIG_DFL) };
     let result = match Cli::parse().command {
         Command::Simulate(args) => simulate::run(&args),
         Command::Table3(args) => table3::run(&args),
