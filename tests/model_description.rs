@@ -60,22 +60,26 @@ fn every_real_has_a_unit_or_is_dimensionless_by_name() {
     }
 }
 
-#[test]
-fn outputs_feed_through_only_where_the_physics_does() {
-    let xml = model_description();
-    let outputs = &xml[xml.find("<Outputs>").unwrap()..xml.find("</Outputs>").unwrap()];
-    let count = table().iter().filter(|v| matches!(v.role, Role::Output(_))).count();
-    assert_eq!(outputs.matches("<Unknown").count(), count);
-    // index → name, and each output's listed dependencies by name
+/// Each `<Unknown>` of a ModelStructure block: its name and its dependencies' names.
+fn unknowns(block: &str) -> std::collections::HashMap<String, Vec<String>> {
     let name = |i: &str| table()[i.parse::<usize>().unwrap() - 1].name.clone();
-    let deps: std::collections::HashMap<String, Vec<String>> = outputs
+    block
         .lines()
         .filter(|l| l.contains("<Unknown"))
         .map(|l| {
             let attr = |a: &str| l.split(&format!("{a}=\"")).nth(1).unwrap().split('"').next().unwrap().to_string();
             (name(&attr("index")), attr("dependencies").split_whitespace().map(name).collect())
         })
-        .collect();
+        .collect()
+}
+
+#[test]
+fn outputs_feed_through_only_where_the_physics_does() {
+    let xml = model_description();
+    let outputs = &xml[xml.find("<Outputs>").unwrap()..xml.find("</Outputs>").unwrap()];
+    let count = table().iter().filter(|v| matches!(v.role, Role::Output(_))).count();
+    assert_eq!(outputs.matches("<Unknown").count(), count);
+    let deps = unknowns(outputs);
     let inputs = |prefixes: &[&str]| -> Vec<String> {
         let mut v: Vec<String> = table()
             .iter()
@@ -128,15 +132,7 @@ fn outputs_feed_through_only_where_the_physics_does() {
 fn state_derivatives_depend_on_their_mode_and_their_family_inputs() {
     let xml = model_description();
     let block = &xml[xml.find("<Derivatives>").unwrap()..xml.find("</Derivatives>").unwrap()];
-    let name = |i: &str| table()[i.parse::<usize>().unwrap() - 1].name.clone();
-    let deps: std::collections::HashMap<String, Vec<String>> = block
-        .lines()
-        .filter(|l| l.contains("<Unknown"))
-        .map(|l| {
-            let attr = |a: &str| l.split(&format!("{a}=\"")).nth(1).unwrap().split('"').next().unwrap().to_string();
-            (name(&attr("index")), attr("dependencies").split_whitespace().map(name).collect())
-        })
-        .collect();
+    let deps = unknowns(block);
     assert_eq!(deps.len(), 60, "(q, q_dot) of 10 modes in 3 families");
     assert_eq!(deps["der(q[3])"], ["q_dot[3]"]);
     let d = &deps["der(q_lat_dot[2])"];
