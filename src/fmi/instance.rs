@@ -449,6 +449,8 @@ impl Instance {
     /// outputs at the end of the step, with the input rates now held.
     pub fn output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> Outcome {
         let sim = self.sim.as_ref().expect("step mode has a simulation");
+        let highest = orders.iter().copied().filter(|o| (1..=2).contains(o)).max().unwrap_or(0);
+        let rates = readout::Rates::of(sim, highest as u32);
         for ((vr, order), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
             let var = self.variable(*vr, Kind::Real)?;
             let Role::Output(output) = var.role else {
@@ -460,7 +462,7 @@ impl Instance {
                     var.name
                 ));
             }
-            let Some(d) = readout::output_derivative(sim, output, *order as u32) else {
+            let Some(d) = rates.output(output, *order as u32) else {
                 return refuse(format!("{} offers no derivatives", var.name));
             };
             if !d.is_finite() {

@@ -36,21 +36,37 @@ pub fn output(sim: &Simulation, output: Output) -> f64 {
     }
 }
 
-/// The `order`-th time derivative (1 or 2) of an output now, exact: the
-/// outputs are linear in the modal state, the loads and the rotor forcing,
-/// and the peak strain is differentiated by the chain rule. None for
-/// RotorLoad's outputs, which do not offer derivatives.
-pub fn output_derivative(sim: &Simulation, output: Output, order: u32) -> Option<f64> {
-    let rates: Vec<Simulation> = (0..=order).map(|k| sim.derivative(k)).collect();
-    let norm = |strain: &dyn Fn(&Simulation, Plane) -> f64| {
-        let [a, b] = [Plane::Vertical, Plane::Lateral].map(|p| rates.iter().map(|s| strain(s, p)).collect::<Vec<_>>());
-        norm_derivative(&a, &b, order)
-    };
-    match output {
-        Output::RotorTotal | Output::RotorStrip(_) | Output::TailThrust | Output::TailTorque => None,
-        Output::RootStrainMax => Some(norm(&|s, p| s.family(p).root_loads().strain)),
-        Output::GaugeStrainMax(k) => Some(norm(&|s, p| s.family(p).gauge_strain(k))),
-        linear => Some(self::output(&rates[order as usize], linear)),
+/// The boom and its first and second time derivatives (see
+/// [`Simulation::derivative`]), made once for all the outputs a master asks
+/// derivatives of: outputs read of them are the outputs' exact derivatives,
+/// the model being linear in its state, loads and rotor forcing.
+pub struct Rates(Vec<Simulation>);
+
+impl Rates {
+    pub fn of(sim: &Simulation, order: u32) -> Rates {
+        let mut rates = vec![sim.clone()];
+        for k in 0..order as usize {
+            let next = rates[k].derivative(1);
+            rates.push(next);
+        }
+        Rates(rates)
+    }
+
+    /// The `order`-th derivative (≤ the order made) of an output now; the peak
+    /// strain by the chain rule. None for RotorLoad's outputs, which offer none.
+    pub fn output(&self, output: Output, order: u32) -> Option<f64> {
+        let rates = &self.0[..=order as usize];
+        let norm = |strain: &dyn Fn(&Simulation, Plane) -> f64| {
+            let [a, b] =
+                [Plane::Vertical, Plane::Lateral].map(|p| rates.iter().map(|s| strain(s, p)).collect::<Vec<_>>());
+            norm_derivative(&a, &b, order)
+        };
+        match output {
+            Output::RotorTotal | Output::RotorStrip(_) | Output::TailThrust | Output::TailTorque => None,
+            Output::RootStrainMax => Some(norm(&|s, p| s.family(p).root_loads().strain)),
+            Output::GaugeStrainMax(k) => Some(norm(&|s, p| s.family(p).gauge_strain(k))),
+            linear => Some(self::output(&rates[order as usize], linear)),
+        }
     }
 }
 
