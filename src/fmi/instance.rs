@@ -337,14 +337,23 @@ impl Instance {
         Ok(())
     }
 
-    /// Sets variables of one kind: all are checked before any is applied,
-    /// and a refused retuning rolls every value of the call back.
-    pub fn set(&mut self, vrs: &[u32], values: &[Value]) -> Outcome {
-        if let ([vr], [Value::Real(x)]) = (vrs, values) {
-            if self.set_one_input(*vr, *x) {
+    /// SetReal's common case, one finite value of one input, applied at
+    /// once; anything else (and every refusal) takes [`Instance::set`].
+    pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
+        if let ([vr], [x]) = (vrs, values) {
+            if let Some(input) = self.model.input(*vr).filter(|_| x.is_finite()) {
+                self.values[*vr as usize] = Some(Value::Real(*x));
+                let change = set_load(&mut self.loads[input.plane as usize], input.load, *x);
+                self.hold_loads(input.plane, change);
                 return Ok(());
             }
         }
+        self.set(vrs, &values.iter().map(|x| Value::Real(*x)).collect::<Vec<_>>())
+    }
+
+    /// Sets variables of one kind: all are checked before any is applied,
+    /// and a refused retuning rolls every value of the call back.
+    pub fn set(&mut self, vrs: &[u32], values: &[Value]) -> Outcome {
         let mut retune = false;
         for (vr, value) in vrs.iter().zip(values) {
             let var = self.variable(*vr, value.kind())?;
@@ -374,19 +383,6 @@ impl Instance {
             self.hold_loads(plane, changed[plane as usize]);
         }
         Ok(())
-    }
-
-    /// The hot path of a co-simulation step, one finite value for one input;
-    /// false (nothing done) for anything else, which the general path handles.
-    fn set_one_input(&mut self, vr: u32, x: f64) -> bool {
-        let Some(input) = self.model.input(vr) else { return false };
-        if !x.is_finite() {
-            return false;
-        }
-        self.values[vr as usize] = Some(Value::Real(x));
-        let change = set_load(&mut self.loads[input.plane as usize], input.load, x);
-        self.hold_loads(input.plane, change);
-        true
     }
 
     /// Hands a family's held loads to the boom, projecting only what changed.
@@ -501,15 +497,15 @@ impl Instance {
     pub fn do_step(&mut self, time: f64, h: f64) -> Outcome {
         let sim = self.sim.as_mut().expect("step mode has a simulation");
         let now = sim.time();
-        if !(h > 0.0) || !h.is_finite() {
+        // Written as comparisons a NaN fails: one test each, NaN and ±Inf refused.
+        if !(h > 0.0 && h < f64::INFINITY) {
             return refuse(format!("communication step size {h} rejected: must be finite and > 0"));
         }
-        if !time.is_finite() || (time - now).abs() > 1e-9 * now.abs().max(1.0) {
+        if !((time - now).abs() <= 1e-9 * now.abs().max(1.0)) {
             return refuse(format!("communication point {time} s is not the FMU's time {now} s"));
         }
         sim.set_time(time);
-        sim.step(h);
-        if !finite_state(sim) {
+        if !sim.step(h) {
             // Nothing to roll back to: as FMI says, restore a state or reset.
             return refuse(format!(
                 "the step from {time} s by {h} s overflowed (parameters or inputs out of range); \
@@ -691,24 +687,6 @@ fn build(model: &Model, values: &[Option<Value>], start: f64, loads: &[Loads; 3]
         sim.family_mut(plane).set_loads(&loads[plane as usize]);
     }
     Ok(sim)
-}
-
-/// Whether the modal state (and the loads, if ramped) stayed finite. Held
-/// loads need no check: inputs are checked when set.
-fn finite_state(sim: &Simulation) -> bool {
-    let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
-    Plane::ALL.iter().all(|&p| {
-        let family = sim.family(p);
-        // An idle family did not move: only the others can have overflowed.
-        if family.is_idle() {
-            return true;
-        }
-        let state = family.state();
-        let l = &state.loads;
-        finite(&state.q)
-            && finite(&state.q_dot)
-            && (!family.is_ramping() || finite(&l.strips) && finite(&[l.total, l.tip]) && finite(&l.root_motion))
-    })
 }
 
 /// What a change of inputs asks the boom to project again, least first;

@@ -5,7 +5,7 @@
 //! load on it is idle, and its step costs nothing.
 
 use crate::error::ParamError;
-use crate::physics::basis::{Basis, Mode};
+use crate::physics::basis::{Basis, Mode, MAX_MODES};
 use crate::physics::load::{Harmonic, Loads, RotorLoad, STRIPS};
 use crate::physics::oscillator::StepCoefficients;
 use crate::physics::structure::GAUGES;
@@ -38,9 +38,38 @@ pub struct RotorDrive {
 #[derive(Clone, Debug)]
 struct StepCache {
     h: f64,
-    modes: Vec<StepCoefficients>,
+    modes: Vec<ModeStep>,
     /// (x, ẋ) response to each rotor harmonic m ≥ 1, per mode, amplitude included.
     rotor: Vec<[Complex64; 2]>,
+}
+
+/// One mode's exact step by columns, each entry a pair for (x, ẋ):
+/// (x, ẋ) += by_x·x + by_v·ẋ (that is, Φ − I), then + hold·f + ramp·ḟ.
+/// Laid out by columns so that both rows are computed side by side.
+#[derive(Clone, Copy, Debug)]
+struct ModeStep {
+    by_x: [f64; 2],
+    by_v: [f64; 2],
+    hold: [f64; 2],
+    ramp: [f64; 2],
+}
+
+impl From<StepCoefficients> for ModeStep {
+    fn from(c: StepCoefficients) -> Self {
+        let d = c.phi_minus_identity;
+        ModeStep { by_x: [d[0][0], d[1][0]], by_v: [d[0][1], d[1][1]], hold: c.hold, ramp: c.ramp }
+    }
+}
+
+impl ModeStep {
+    /// (x, ẋ) after the step under modal force f held and ramping at ḟ.
+    #[inline(always)]
+    fn advance(&self, x: f64, v: f64, f: f64, f_rate: f64) -> [f64; 2] {
+        let old = [x, v];
+        std::array::from_fn(|r| {
+            old[r] + (self.by_x[r] * x + self.by_v[r] * v) + self.hold[r] * f + self.ramp[r] * f_rate
+        })
+    }
 }
 
 /// One family of modes in motion.
@@ -66,17 +95,18 @@ pub struct Family {
     /// Moment of the strip loads about each gauge station, computed on the
     /// first gauge read after the strips change (None until then).
     strip_gauge_moments: Cell<Option<[f64; GAUGES]>>,
-    /// What the outputs need now, recomputed on first use after a change of
-    /// state, time or load (so a step followed by a new load costs one).
+    /// What the outputs need now, recomputed in place on first use after a
+    /// change of state, time or load (so a step followed by a new load costs one).
     now: RefCell<Now>,
     stale: Cell<bool>,
 }
 
 /// Modal accelerations, the applied resultant (force, root moment), the tip
 /// acceleration and the root loads, now.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default)]
 struct Now {
-    accel: Vec<f64>,
+    /// q̈ of the modes kept; the entries beyond them stay 0.
+    accel: [f64; MAX_MODES],
     applied: (f64, f64),
     /// The rotor load's resultant now [N].
     rotor: f64,
@@ -113,7 +143,7 @@ impl Family {
             cache: None,
             strip_resultant: (0.0, 0.0),
             strip_gauge_moments: Cell::new(None),
-            now: RefCell::new(Now { accel: vec![0.0; n], ..Now::default() }),
+            now: RefCell::new(Now::default()),
             stale: Cell::new(true),
         };
         family.update_phasors(time);
@@ -316,7 +346,7 @@ impl Family {
                         .map(move |(harm, amp)| m.oscillator.harmonic_response(h, harm.frequency).map(|r| r * *amp))
                 })
                 .collect();
-            let modes = self.basis.modes.iter().map(|m| m.oscillator.coefficients(h)).collect();
+            let modes = self.basis.modes.iter().map(|m| m.oscillator.coefficients(h).into()).collect();
             self.cache = Some(StepCache { h, modes, rotor });
         }
         self.cache.as_ref().expect("cache was just filled")
@@ -324,18 +354,17 @@ impl Family {
 
     /// Advances the modes by `h` > 0 exactly: inputs held (or ramped at
     /// their rates) over the step, the rotor load integrated in closed form.
-    /// The caller moves the clock, then the phasors.
+    /// The caller moves the clock, then the phasors. False if the state (or
+    /// a ramped load) overflowed.
     #[inline]
-    pub fn step(&mut self, h: f64) {
-        if !self.idle {
-            self.step_moving(h);
-        }
+    pub fn step(&mut self, h: f64) -> bool {
+        self.idle || self.step_moving(h)
     }
 
     /// [`Family::step`] of a family that is not idle: kept apart so that an
     /// idle family's step costs one test where it is called.
     #[inline(never)]
-    fn step_moving(&mut self, h: f64) {
+    fn step_moving(&mut self, h: f64) -> bool {
         self.step_cache(h);
         let cache = self.cache.as_ref().expect("filled by step_cache");
         let rotor_phasors = self.phasors.get(1..).unwrap_or(&[]);
@@ -343,11 +372,11 @@ impl Family {
         let state = &mut self.state;
         let inputs = cache.modes.iter().zip(&self.force.modal).zip(&self.force_rate.modal).zip(&self.rotor_mean);
         let states = state.q.iter_mut().zip(state.q_dot.iter_mut());
-        for (n, ((((c, &f), &f1), &mean), (x, v))) in inputs.zip(states).enumerate() {
-            let f0 = f + mean;
-            let d = &c.phi_minus_identity;
-            let mut x1 = *x + (d[0][0] * *x + d[0][1] * *v) + c.hold[0] * f0 + c.ramp[0] * f1;
-            let mut v1 = *v + (d[1][0] * *x + d[1][1] * *v) + c.hold[1] * f0 + c.ramp[1] * f1;
+        // y − y is 0 for a finite y and NaN otherwise: one sum of them tells
+        // whether the whole state stayed finite, at no branch per mode.
+        let mut probe = [0.0; 2];
+        for (n, ((((c, &f), &f_rate), &mean), (x, v))) in inputs.zip(states).enumerate() {
+            let [mut x1, mut v1] = c.advance(*x, *v, f + mean, f_rate);
             if harmonics > 0 {
                 let responses = &cache.rotor[n * harmonics..(n + 1) * harmonics];
                 for (z, [dx, dv]) in rotor_phasors.iter().zip(responses) {
@@ -355,15 +384,19 @@ impl Family {
                     v1 += (z * dv).re;
                 }
             }
+            probe = [probe[0] + (x1 - x1), probe[1] + (v1 - v1)];
             (*x, *v) = (x1, v1);
         }
+        let mut finite = probe[0] + probe[1] == 0.0;
         if self.ramping {
             // Project the advanced loads afresh rather than accumulate
             // modal forces: the state alone then determines them.
             let loads = state.loads.advanced(&state.rates, h);
+            finite &= loads.is_finite();
             self.set_loads(&loads);
         }
         self.stale.set(true);
+        finite
     }
 
     /// The family as its own time derivative: state (q̇, q̈), the loads'
@@ -374,7 +407,7 @@ impl Family {
     pub fn derivative(&self) -> Family {
         let mut d = self.clone();
         d.state.q = self.state.q_dot.clone();
-        d.state.q_dot = self.now().accel.clone();
+        d.state.q_dot = self.now().accel[..self.basis.modes.len()].to_vec();
         d.state.loads = self.state.rates;
         d.state.rates = Loads::default();
         d.force = self.force_rate.clone();

@@ -44,6 +44,12 @@ pub struct Loads {
 }
 
 impl Loads {
+    /// Whether every component is finite.
+    pub fn is_finite(&self) -> bool {
+        let points = [self.total, self.tip, self.root_motion[0], self.root_motion[1]];
+        self.strips.iter().chain(&points).all(|x| x.is_finite())
+    }
+
     /// `self + rate · dt`, component by component.
     pub fn advanced(&self, rate: &Loads, dt: f64) -> Loads {
         let mut strips = self.strips;

@@ -182,10 +182,11 @@ impl Simulation {
     }
 
     /// Advances every family by `h` > 0 exactly (an idle one costs nothing).
-    pub fn step(&mut self, h: f64) {
-        for family in &mut self.families {
-            family.step(h);
-        }
+    /// False if the state overflowed (parameters or inputs out of range).
+    pub fn step(&mut self, h: f64) -> bool {
+        let [vertical, lateral, torsion] = &mut self.families;
+        // `&` rather than `&&`: every family steps.
+        let finite = vertical.step(h) & lateral.step(h) & torsion.step(h);
         // Compensated (Kahan) sum: the rotor phase N Ω t must not drift
         // with the rounding of thousands of step sizes.
         let increment = h - self.time_carry;
@@ -193,5 +194,6 @@ impl Simulation {
         self.time_carry = (time - self.time) - increment;
         self.time = time;
         self.families[0].update_phasors(time);
+        finite
     }
 }

@@ -201,3 +201,48 @@ def test_fmu_state_round_trip_is_bit_identical(fmu3):
     s.freeFMUState(state)
     s.terminate()
     s.freeInstance()
+
+
+# (f) RotorLoad for FMI 3.0: its q_z array drives TailBoom's, as in FMI 2
+
+
+def started(path, model, name, version):
+    """An instance of `model` in `path` through fmpy, initialized at t = 0."""
+    from fmpy.fmi2 import FMU2Slave
+    from fmpy.fmi3 import FMU3Slave
+
+    md = read_model_description(path)
+    slave = (FMU3Slave if version == 3 else FMU2Slave)(
+        guid=md.guid, unzipDirectory=extract(path), modelIdentifier=model, instanceName=name)
+    slave.instantiate()
+    if version == 3:
+        slave.enterInitializationMode(startTime=0.0)
+    else:
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    return slave, {v.name: v.valueReference for v in md.modelVariables}
+
+
+def test_rotorload_fmi3_drives_tailboom_as_fmi2_does(fmu3, fmu):
+    rotor3, rotor2 = FMU3.with_name("RotorLoad.fmu"), pathlib.Path(fmu).with_name("RotorLoad.fmu")
+    assert validate_fmu(str(rotor3)) == []
+    (r3, rv3), (b3, bv3) = (started(str(rotor3), "RotorLoad", "r3", 3), started(fmu3, "TailBoom", "b3", 3))
+    (r2, rv2), (b2, bv2) = (started(str(rotor2), "RotorLoad", "r2", 2), started(fmu, "TailBoom", "b2", 2))
+    strips2 = [f"q_z[{i}]" for i in range(1, STRIPS + 1)]
+    peak = 0.0
+    for k in range(200):
+        q_z3 = r3.getFloat64([rv3["q_z"]], nValues=STRIPS)
+        q_z2 = r2.getReal([rv2[n] for n in strips2])
+        assert q_z3 == q_z2, f"step {k}: RotorLoad's q_z"
+        b3.setFloat64([bv3["q_z"]], q_z3)
+        b2.setReal([bv2[n] for n in strips2], q_z2)
+        for s in (r3, r2, b3, b2):
+            s.doStep(k * H_DEG, H_DEG)
+        w3, w2 = b3.getFloat64([bv3["tip.w"], bv3["root.M"]]), b2.getReal([bv2["tip.w"], bv2["root.M"]])
+        assert w3 == w2, f"step {k}: tip.w, root.M"
+        peak = max(peak, abs(w3[0]))
+    assert peak > 0.0, "the rotor load moved the boom"
+    for s in (r3, r2, b3, b2):
+        s.terminate()
+        s.freeInstance()

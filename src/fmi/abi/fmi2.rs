@@ -196,9 +196,6 @@ unsafe fn set<T: Copy>(
     guarded(c, call, |inst| {
         // SAFETY: FMI passes `n` value references and `n` values.
         let (vrs, values) = unsafe { (slice(vr, n, "vr")?, slice(values, n, "value")?) };
-        if n == 1 {
-            return inst.set(vrs, &[take(values[0])]); // the hot path: no allocation
-        }
         inst.set(vrs, &values.iter().map(|v| take(*v)).collect::<Vec<_>>())
     })
 }
@@ -255,7 +252,11 @@ pub unsafe extern "C" fn fmi2GetString(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const u32, n: usize, value: *const fmi2Real) -> fmi2Status {
-    unsafe { set(c, Call::SetReal, vr, n, value, Value::Real) }
+    guarded(c, Call::SetReal, |inst| {
+        // SAFETY: FMI passes `n` value references and `n` values.
+        let (vrs, values) = unsafe { (slice(vr, n, "vr")?, slice(value, n, "value")?) };
+        inst.set_reals(vrs, values)
+    })
 }
 
 #[no_mangle]

@@ -221,9 +221,6 @@ unsafe fn set<T: Copy>(
         // SAFETY: FMI passes `nvr` value references and `n` values.
         let (vrs, values) = unsafe { (slice(vrs, nvr, "valueReferences")?, slice(values, n, "values")?) };
         let rows = inst.model().arrays().expand(vrs, n)?;
-        if n == 1 {
-            return inst.set(&rows, &[take(values[0])]); // the hot path: no allocation
-        }
         inst.set(&rows, &values.iter().map(|v| take(*v)).collect::<Vec<_>>())
     })
 }
@@ -276,7 +273,12 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     values: *const fmi3Float64,
     n: usize,
 ) -> fmi3Status {
-    unsafe { set(c, Call::SetReal, (vrs, nvr), (values, n), Value::Real) }
+    guarded(c, Call::SetReal, |inst| {
+        // SAFETY: FMI passes `nvr` value references and `n` values.
+        let (vrs, values) = unsafe { (slice(vrs, nvr, "valueReferences")?, slice(values, n, "values")?) };
+        let rows = inst.model().arrays().expand(vrs, n)?;
+        inst.set_reals(&rows, values)
+    })
 }
 
 #[no_mangle]
