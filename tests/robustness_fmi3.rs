@@ -12,8 +12,11 @@
 //! are random, truncated, empty or all 0xff; freeing a state twice; an
 //! array element's own value reference and unknown ones; an FMI 2.0
 //! instance handed to the fmi3 functions; calls after fmi3Terminate and
-//! after a refusal; clocks, other types and Scheduled Execution. Each must
-//! give the status FMI prescribes, and a refusal a log line.
+//! after a refusal; clocks, other types and Scheduled Execution; and, from
+//! the packed description's own variable list, every Float64 variable (an
+//! array whole) set non-finite and huge, and every Int32 and Boolean set to
+//! the extremes of its type. Each must give the status FMI prescribes, and
+//! a refusal a log line.
 
 mod common;
 
@@ -103,6 +106,32 @@ struct Ctx {
     lib: &'static libloading::Library,
     token: CString,
     vrs: HashMap<String, u32>,
+    /// Every variable of the packed description, in its order.
+    variables: Vec<Variable>,
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Kind {
+    Float64,
+    Int32,
+    Boolean,
+}
+
+/// One variable of the packed description, an array counted as one.
+struct Variable {
+    name: String,
+    vr: u32,
+    kind: Kind,
+    causality: String,
+    /// Elements: 1 for a scalar.
+    len: usize,
+}
+
+impl Variable {
+    /// Settable in initialization mode (FMI 3.0: inputs and parameters of any variability).
+    fn settable(&self) -> bool {
+        matches!(self.causality.as_str(), "input" | "parameter")
+    }
 }
 
 impl Ctx {
@@ -113,16 +142,32 @@ impl Ctx {
             LIB.get_or_init(|| unsafe { libloading::Library::new(dir.join("TailBoom.so")) }.expect("TailBoom.so"));
         let xml = std::fs::read_to_string(dir.join("md.xml")).unwrap();
         let token = CString::new(attribute(&xml, "instantiationToken").unwrap()).unwrap();
-        let mut vrs = HashMap::new();
-        for tag in ["<Float64 ", "<Int32 ", "<Boolean "] {
+        let (mut vrs, mut variables) = (HashMap::new(), Vec::new());
+        for (tag, kind) in [("<Float64 ", Kind::Float64), ("<Int32 ", Kind::Int32), ("<Boolean ", Kind::Boolean)] {
             for element in xml.split(tag).skip(1) {
-                let head = format!(" {}", &element[..element.find('>').unwrap()]);
-                if let (Some(name), Some(vr)) = (attribute(&head, "name"), attribute(&head, "valueReference")) {
-                    vrs.insert(name, vr.parse().unwrap());
-                }
+                let end = element.find('>').unwrap();
+                let head = format!(" {}", &element[..end]);
+                let (Some(name), Some(vr)) = (attribute(&head, "name"), attribute(&head, "valueReference")) else {
+                    continue;
+                };
+                // An array's <Dimension start="N"/> is the element's first child.
+                let body = &element[end..];
+                let dimension = (!head.ends_with('/')
+                    && body.trim_start_matches('>').trim_start().starts_with("<Dimension"))
+                .then(|| attribute(body, "start").unwrap().parse().unwrap());
+                let attr = |key, default: &str| attribute(&head, key).unwrap_or_else(|| default.to_string());
+                let vr: u32 = vr.parse().unwrap();
+                vrs.insert(name.clone(), vr);
+                variables.push(Variable {
+                    causality: attr("causality", "local"),
+                    name,
+                    vr,
+                    kind,
+                    len: dimension.unwrap_or(1),
+                });
             }
         }
-        Ctx { api: Api3::load(lib), lib, token, vrs }
+        Ctx { api: Api3::load(lib), lib, token, vrs, variables }
     }
 
     fn vr(&self, name: &str) -> u32 {
@@ -143,12 +188,22 @@ impl Ctx {
         Ok(Inst { ctx: self, c })
     }
 
+    /// An instance in initialization mode.
+    fn initializing(&self, name: &str) -> Result<Inst<'_>, String> {
+        let inst = self.instance(name)?;
+        status("enter", unsafe { (self.api.fmi3EnterInitializationMode)(inst.c, 0, 0.0, 0.0, 0, 0.0) }, OK)?;
+        Ok(inst)
+    }
+
     /// An instance in step mode.
     fn stepping(&self, name: &str) -> Result<Inst<'_>, String> {
-        let inst = self.instance(name)?;
-        unsafe {
-            status("enter", (self.api.fmi3EnterInitializationMode)(inst.c, 0, 0.0, 0.0, 0, 0.0), OK)?;
-            status("exit", (self.api.fmi3ExitInitializationMode)(inst.c), OK)?;
+        self.stepping_or_initializing(name, true)
+    }
+
+    fn stepping_or_initializing(&self, name: &str, step_mode: bool) -> Result<Inst<'_>, String> {
+        let inst = self.initializing(name)?;
+        if step_mode {
+            status("exit", unsafe { (self.api.fmi3ExitInitializationMode)(inst.c) }, OK)?;
         }
         Ok(inst)
     }
@@ -183,6 +238,19 @@ impl Inst<'_> {
     fn set(&self, name: &str, values: &[f64]) -> i32 {
         let vr = self.ctx.vr(name);
         unsafe { (self.ctx.api.fmi3SetFloat64)(self.c, &vr, 1, values.as_ptr(), values.len()) }
+    }
+
+    /// Every Float64 output, arrays whole: finite, or refused with a line.
+    fn outputs_finite_or_refused(&self, what: &str) -> Probed {
+        let outputs = self.ctx.variables.iter().filter(|v| v.kind == Kind::Float64 && v.causality == "output");
+        for var in outputs {
+            let mut out = vec![0.0; var.len];
+            match unsafe { (self.ctx.api.fmi3GetFloat64)(self.c, &var.vr, 1, out.as_mut_ptr(), var.len) } {
+                OK => check(out.iter().all(|x| x.is_finite()), format!("{what}: {} = {out:?}", var.name))?,
+                st => refused(&format!("{what}: reading {}", var.name), st, &["fmi3GetFloat64"])?,
+            }
+        }
+        Ok(())
     }
 
     fn step(&self, t: f64, h: f64) -> i32 {
@@ -252,6 +320,9 @@ fn probes() -> Vec<Probe> {
         ("after-refusal", after_refusal),
         ("lacking", lacking),
         ("model-exchange-null-arguments", model_exchange_null_arguments),
+        ("every-float64-non-finite", every_float64_non_finite),
+        ("every-float64-huge", every_float64_huge),
+        ("every-int32-and-boolean-extreme", every_int32_and_boolean_extreme),
     ]
 }
 
@@ -565,5 +636,108 @@ fn model_exchange_null_arguments(ctx: &Ctx) -> Probed {
         refused("states, nx = 59", (ctx.api.fmi3GetContinuousStates)(c, [0.0; 59].as_mut_ptr(), 59), &["nx = 59"])?;
     }
     drop(inst);
+    Ok(())
+}
+
+/// Every Float64 variable, an array whole with one bad element, set to NaN
+/// and ±Inf in initialization mode and in step mode: refused with a line
+/// naming it, the instance unchanged, and a good step after.
+fn every_float64_non_finite(ctx: &Ctx) -> Probed {
+    let floats = || ctx.variables.iter().filter(|v| v.kind == Kind::Float64);
+    check(floats().count() > 100, "the description's Float64 variables were not all found")?;
+    for step_mode in [false, true] {
+        let inst = ctx.stepping_or_initializing(&format!("non-finite-{step_mode}"), step_mode)?;
+        let before = inst.state_bytes()?;
+        for var in floats() {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut values = vec![1.0; var.len];
+                values[var.len / 2] = bad;
+                let st = unsafe { (ctx.api.fmi3SetFloat64)(inst.c, &var.vr, 1, values.as_ptr(), var.len) };
+                // A line names the element: q_z[8], der(q[1]).
+                let named = var.name.trim_end_matches(')');
+                refused(&format!("{} = {bad} (step mode {step_mode})", var.name), st, &["fmi3SetFloat64", named])?;
+            }
+        }
+        check(inst.state_bytes()? == before, format!("refused sets changed the instance (step mode {step_mode})"))?;
+        if !step_mode {
+            status("exit", unsafe { (ctx.api.fmi3ExitInitializationMode)(inst.c) }, OK)?;
+        }
+        status("a good step after the refusals", inst.step(0.0, 1e-3), OK)?;
+    }
+    Ok(())
+}
+
+/// Every settable Float64 variable at ±1e308 (and 1e-308), one instance
+/// each: the set succeeds, then initialization either succeeds or is
+/// refused with a log line, steps succeed or are refused as an overflow,
+/// and every output read is finite or refused: never a crash, never a NaN.
+fn every_float64_huge(ctx: &Ctx) -> Probed {
+    let settable: Vec<_> = ctx.variables.iter().filter(|v| v.kind == Kind::Float64 && v.settable()).collect();
+    check(settable.len() > 50, "the description's settable Float64 variables were not all found")?;
+    for var in settable {
+        for x in [1e308, -1e308, 1e-308] {
+            let what = format!("{} = {x:e}", var.name);
+            let inst = ctx.instance(&what)?;
+            let values = vec![x; var.len];
+            let st = unsafe { (ctx.api.fmi3SetFloat64)(inst.c, &var.vr, 1, values.as_ptr(), var.len) };
+            status(&what, st, OK)?;
+            unsafe {
+                status("enter", (ctx.api.fmi3EnterInitializationMode)(inst.c, 0, 0.0, 0.0, 0, 0.0), OK)?;
+                match (ctx.api.fmi3ExitInitializationMode)(inst.c) {
+                    OK => {}
+                    st => {
+                        refused(&format!("exit with {what}"), st, &["fmi3ExitInitializationMode"])?;
+                        continue;
+                    }
+                }
+            }
+            let mut t = 0.0;
+            for h in [1e-3, 0.5, 1e3] {
+                match inst.step(t, h) {
+                    OK => t += h,
+                    st => {
+                        refused(&format!("step with {what}"), st, &["fmi3DoStep", "overflowed"])?;
+                        break;
+                    }
+                }
+                inst.outputs_finite_or_refused(&what)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Every Int32 and Boolean variable at the extremes of its type, in
+/// initialization mode: accepted or refused with a line naming it; then
+/// initialization succeeds or is refused, and a step runs or is refused.
+fn every_int32_and_boolean_extreme(ctx: &Ctx) -> Probed {
+    let discrete: Vec<_> = ctx.variables.iter().filter(|v| v.kind != Kind::Float64).collect();
+    check(discrete.len() >= 9, "the description's Int32 and Boolean variables were not all found")?;
+    for var in discrete {
+        let values: &[i32] = match var.kind {
+            Kind::Int32 => &[i32::MIN, -1, 0, 11, i32::MAX],
+            _ => &[0, 1, 2, 255],
+        };
+        for &x in values {
+            let what = format!("{} = {x}", var.name);
+            let inst = ctx.initializing(&what)?;
+            let st = unsafe {
+                match var.kind {
+                    Kind::Int32 => (ctx.api.fmi3SetInt32)(inst.c, &var.vr, 1, &x, 1),
+                    _ => (ctx.api.fmi3SetBoolean)(inst.c, &var.vr, 1, &(x as u8), 1),
+                }
+            };
+            if st != OK {
+                refused(&what, st, &[&var.name])?;
+            }
+            match unsafe { (ctx.api.fmi3ExitInitializationMode)(inst.c) } {
+                OK => {
+                    let st = inst.step(0.0, 1e-3);
+                    check(st == OK || st == ERROR, format!("{what}: a step gave status {st}"))?;
+                }
+                st => refused(&format!("exit with {what}"), st, &["fmi3ExitInitializationMode"])?,
+            }
+        }
+    }
     Ok(())
 }
