@@ -8,6 +8,10 @@
 //! instance and the C ABI) only translates and delegates.
 
 #![deny(unsafe_op_in_unsafe_fn)]
+// Two idioms used on purpose: `Ok(*out = v)`, a store that cannot fail as one
+// expression (the variable table's setters, the C functions' outputs); and
+// `!(a > b)`, which a NaN satisfies, so that a NaN is refused with the rest.
+#![allow(clippy::unit_arg, clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod error;
 pub mod fmi;

@@ -372,7 +372,7 @@ impl Family {
         let state = &mut self.state;
         let inputs = cache.modes.iter().zip(&self.force.modal).zip(&self.force_rate.modal).zip(&self.rotor_mean);
         let states = state.q.iter_mut().zip(state.q_dot.iter_mut());
-        // y − y is 0 for a finite y and NaN otherwise: one sum of them tells
+        // 0·y is ±0 for a finite y and NaN otherwise: one sum of them tells
         // whether the whole state stayed finite, at no branch per mode.
         let mut probe = [0.0; 2];
         for (n, ((((c, &f), &f_rate), &mean), (x, v))) in inputs.zip(states).enumerate() {
@@ -384,7 +384,7 @@ impl Family {
                     v1 += (z * dv).re;
                 }
             }
-            probe = [probe[0] + (x1 - x1), probe[1] + (v1 - v1)];
+            probe = [probe[0] + 0.0 * x1, probe[1] + 0.0 * v1];
             (*x, *v) = (x1, v1);
         }
         let mut finite = probe[0] + probe[1] == 0.0;

@@ -287,7 +287,7 @@ pub fn modes(layout: &Layout, mesh: Mesh, count: usize) -> Option<Vec<(f64, Elem
 fn oriented(mut mode: ElementMode, n: usize) -> ElementMode {
     let tip = mode.derivative(0, 1.0);
     let probe = if tip.abs() > 1e-6 { tip } else { mode.derivative(1, 1.0) };
-    let even = (n % 2 == 0) == (mode.elements.operator == Operator::Bending);
+    let even = n.is_multiple_of(2) == (mode.elements.operator == Operator::Bending);
     let want = if even { 1.0 } else { -1.0 };
     if probe * want < 0.0 {
         mode.coefficients.iter_mut().for_each(|c| *c = -*c);

@@ -133,7 +133,7 @@ pub(super) unsafe fn deserialize(
         let bytes = unsafe { slice(bytes, size, "serializedState") }?;
         // SAFETY: NULL is checked; the master owns the slot.
         let Some(slot) = (unsafe { slot.as_mut() }) else { return refuse("FMUstate argument is NULL") };
-        let snapshot = Snapshot::from_bytes(bytes, inst.model()).or_else(|e| refuse(e))?;
+        let snapshot = Snapshot::from_bytes(bytes, inst.model()).or_else(refuse)?;
         if with_state(*slot, |existing| Ok(*existing = snapshot.clone())).is_err() {
             *slot = add_state(c, snapshot);
         }
