@@ -75,29 +75,59 @@ fn guarded_as(
         return ERROR;
     }
     let inst = &mut component.instance;
-    // Named only for a log line: formatting a name costs more than a step.
-    let name = || name.map_or_else(|| call.name(version), str::to_string);
-    if inst.version() != version {
-        inst.log(Status::Error, &format!("{}: the instance was made by the other FMI version's functions", name()));
-        return ERROR;
-    }
-    let phase = inst.phase();
-    if !call.allows(phase) {
-        inst.log(Status::Error, &format!("{} is not allowed in {}", name(), phase.name()));
-        return ERROR;
+    if inst.version() != version || !call.allows(inst.phase()) {
+        return refused_call(inst, version, call, name);
     }
     match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
         Ok(Ok(())) => OK,
+        failed => report(inst, version, call, name, failed),
+    }
+}
+
+/// The name of `call` in `version`, or `name` where one Call serves several
+/// C functions: formatted only for a log line, which costs more than a step.
+fn call_name(version: Version, call: Call, name: Option<&str>) -> String {
+    name.map_or_else(|| call.name(version), str::to_string)
+}
+
+/// A call made with the other version's instance, or in a phase that forbids it.
+#[cold]
+#[inline(never)]
+fn refused_call(inst: &mut Instance, version: Version, call: Call, name: Option<&str>) -> c_int {
+    let name = call_name(version, call, name);
+    if inst.version() != version {
+        inst.log(Status::Error, &format!("{name}: the instance was made by the other FMI version's functions"));
+    } else {
+        inst.log(Status::Error, &format!("{name} is not allowed in {}", inst.phase().name()));
+    }
+    ERROR
+}
+
+/// Logs a refusal, or a panic (which poisons the instance), and gives its status.
+#[cold]
+#[inline(never)]
+fn report(
+    inst: &mut Instance,
+    version: Version,
+    call: Call,
+    name: Option<&str>,
+    failed: std::thread::Result<Outcome>,
+) -> c_int {
+    let name = call_name(version, call, name);
+    match failed {
+        Ok(Ok(())) => OK,
         Ok(Err(refusal)) => {
-            inst.log(refusal.status, &format!("{}: {}", name(), refusal.message));
+            inst.log(refusal.status, &format!("{name}: {}", refusal.message));
             refusal.status as c_int
         }
         Err(panic) => {
             let what =
                 panic.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| panic.downcast_ref::<String>().cloned());
             inst.poison();
-            let line = format!("{}: internal failure ({}); instance unusable", name(), what.unwrap_or_default());
-            inst.log(Status::Fatal, &line);
+            inst.log(
+                Status::Fatal,
+                &format!("{name}: internal failure ({}); instance unusable", what.unwrap_or_default()),
+            );
             FATAL
         }
     }
