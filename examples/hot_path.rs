@@ -2,7 +2,8 @@
 //! callgrind: `valgrind --tool=callgrind target/release/examples/hot_path
 //! [ITERATIONS] [fmi3]`, then `callgrind_annotate --inclusive=yes` gives the
 //! instructions per part (fmi2SetReal, fmi2DoStep, fmi2GetReal; or their
-//! fmi3 counterparts with `fmi3`) per step.
+//! fmi3 counterparts with `fmi3`) per step. TAILBOOM_MODES=N keeps N
+//! modes (default 4).
 
 use libloading::{Library, Symbol};
 
@@ -42,6 +43,11 @@ fn main() {
         let inst = instantiate(name.as_ptr(), 1, id.as_ptr(), std::ptr::null(), &*callbacks as *const _ as _, 0, 0);
         assert!(!inst.is_null());
         setup(inst, 0, 0.0, 0.0, 0, 0.0);
+        if let Ok(modes) = std::env::var("TAILBOOM_MODES") {
+            let set_integer: Symbol<unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int> =
+                lib.get(b"fmi2SetInteger").unwrap();
+            assert_eq!(set_integer(inst, &vr("nModes"), 1, &modes.parse().expect("a mode count")), 0);
+        }
         plain(b"fmi2EnterInitializationMode")(inst);
         assert_eq!(plain(b"fmi2ExitInitializationMode")(inst), 0);
         let f_z = vr("F_z");
