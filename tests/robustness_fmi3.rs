@@ -20,7 +20,6 @@
 
 mod common;
 
-use std::collections::HashMap;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -105,7 +104,6 @@ struct Ctx {
     api: Api3,
     lib: &'static libloading::Library,
     token: CString,
-    vrs: HashMap<String, u32>,
     /// Every variable of the packed description, in its order.
     variables: Vec<Variable>,
 }
@@ -142,7 +140,7 @@ impl Ctx {
             LIB.get_or_init(|| unsafe { libloading::Library::new(dir.join("TailBoom.so")) }.expect("TailBoom.so"));
         let xml = std::fs::read_to_string(dir.join("md.xml")).unwrap();
         let token = CString::new(attribute(&xml, "instantiationToken").unwrap()).unwrap();
-        let (mut vrs, mut variables) = (HashMap::new(), Vec::new());
+        let mut variables = Vec::new();
         for (tag, kind) in [("<Float64 ", Kind::Float64), ("<Int32 ", Kind::Int32), ("<Boolean ", Kind::Boolean)] {
             for element in xml.split(tag).skip(1) {
                 let end = element.find('>').unwrap();
@@ -156,22 +154,21 @@ impl Ctx {
                     && body.trim_start_matches('>').trim_start().starts_with("<Dimension"))
                 .then(|| attribute(body, "start").unwrap().parse().unwrap());
                 let attr = |key, default: &str| attribute(&head, key).unwrap_or_else(|| default.to_string());
-                let vr: u32 = vr.parse().unwrap();
-                vrs.insert(name.clone(), vr);
                 variables.push(Variable {
                     causality: attr("causality", "local"),
                     name,
-                    vr,
+                    vr: vr.parse().unwrap(),
                     kind,
                     len: dimension.unwrap_or(1),
                 });
             }
         }
-        Ctx { api: Api3::load(lib), lib, token, vrs, variables }
+        Ctx { api: Api3::load(lib), lib, token, variables }
     }
 
     fn vr(&self, name: &str) -> u32 {
-        *self.vrs.get(name).unwrap_or_else(|| panic!("the packed FMU has no variable {name}"))
+        let var = self.variables.iter().find(|v| v.name == name);
+        var.unwrap_or_else(|| panic!("the packed FMU has no variable {name}")).vr
     }
 
     /// fmi3InstantiateCoSimulation without event mode or intermediate variables.
