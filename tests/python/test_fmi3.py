@@ -106,31 +106,34 @@ def test_simulate_fmu_records_the_w_array(fmu3, fmu):
 # (d) low-level FMU3Slave: the q_z array in, the w array out, against FMI 2
 
 
-def slave3(fmu3, name):
+def started(path, model, name, version, booleans=()):
+    """An instance of `model` in `path` through fmpy (FMU3Slave or FMU2Slave),
+    the Booleans named in `booleans` set true, initialized at t = 0."""
+    from fmpy.fmi2 import FMU2Slave
     from fmpy.fmi3 import FMU3Slave
 
-    md = read_model_description(fmu3)
-    inst = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmu3), modelIdentifier="TailBoom", instanceName=name)
-    inst.instantiate()
+    md = read_model_description(path)
+    slave = (FMU3Slave if version == 3 else FMU2Slave)(
+        guid=md.guid, unzipDirectory=extract(path), modelIdentifier=model, instanceName=name)
+    slave.instantiate()
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    inst.setBoolean([vr["rotor.enabled"]], [True])
-    inst.enterInitializationMode(startTime=0.0)
-    inst.exitInitializationMode()
-    return inst, vr
+    if booleans:
+        slave.setBoolean([vr[b] for b in booleans], [True] * len(booleans))
+    if version == 3:
+        slave.enterInitializationMode(startTime=0.0)
+    else:
+        slave.setupExperiment(startTime=0.0)
+        slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    return slave, vr
+
+
+def slave3(fmu3, name):
+    return started(fmu3, "TailBoom", name, 3, booleans=["rotor.enabled"])
 
 
 def slave2(fmu, name):
-    from fmpy.fmi2 import FMU2Slave
-
-    md = read_model_description(fmu)
-    inst = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="TailBoom", instanceName=name)
-    inst.instantiate()
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    inst.setBoolean([vr["rotor.enabled"]], [True])
-    inst.setupExperiment(startTime=0.0)
-    inst.enterInitializationMode()
-    inst.exitInitializationMode()
-    return inst, vr
+    return started(fmu, "TailBoom", name, 2, booleans=["rotor.enabled"])
 
 
 def loads(k):
@@ -204,24 +207,6 @@ def test_fmu_state_round_trip_is_bit_identical(fmu3):
 
 
 # (f) RotorLoad for FMI 3.0: its q_z array drives TailBoom's, as in FMI 2
-
-
-def started(path, model, name, version):
-    """An instance of `model` in `path` through fmpy, initialized at t = 0."""
-    from fmpy.fmi2 import FMU2Slave
-    from fmpy.fmi3 import FMU3Slave
-
-    md = read_model_description(path)
-    slave = (FMU3Slave if version == 3 else FMU2Slave)(
-        guid=md.guid, unzipDirectory=extract(path), modelIdentifier=model, instanceName=name)
-    slave.instantiate()
-    if version == 3:
-        slave.enterInitializationMode(startTime=0.0)
-    else:
-        slave.setupExperiment(startTime=0.0)
-        slave.enterInitializationMode()
-    slave.exitInitializationMode()
-    return slave, {v.name: v.valueReference for v in md.modelVariables}
 
 
 def test_rotorload_fmi3_drives_tailboom_as_fmi2_does(fmu3, fmu):
