@@ -21,9 +21,8 @@ const MODEL_EXCHANGE: c_int = 0;
 
 // ---------------------------------------------------------------- logging
 
-#[path = "common/log_lines.rs"]
-mod log_lines;
-use log_lines::{LINES, RECORDER};
+mod common;
+use common::log_lines::{LINES, RECORDER};
 
 fn init_logging() {
     static ONCE: Once = Once::new();

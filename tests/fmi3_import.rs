@@ -12,7 +12,6 @@ mod common;
 
 use std::collections::HashMap;
 use std::ffi::{CStr, CString};
-use std::path::PathBuf;
 
 use fmi::fmi3::binding as b3;
 use fmi::fmi3::import::Fmi3Import;
@@ -20,16 +19,8 @@ use fmi::fmi3::schema::{AbstractVariableTrait, ArrayableVariableTrait, Dimension
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet, ModelExchange};
 use fmi::traits::FmiImport;
 
-/// target/fmu/fmi3/TailBoom.fmu, packed by the same fmu-build run as the FMI 2 FMU.
-fn packed_fmi3() -> PathBuf {
-    let fmi2 = common::packed_fmu();
-    let path = fmi2.parent().expect("target/fmu").join("fmi3").join("TailBoom.fmu");
-    assert!(path.is_file(), "fmu-build did not pack {}", path.display());
-    path
-}
-
 fn import3() -> Fmi3Import {
-    fmi::import::from_path(packed_fmi3()).expect("import the FMI 3.0 TailBoom.fmu")
+    fmi::import::from_path(common::packed_fmi3_fmu()).expect("import the FMI 3.0 TailBoom.fmu")
 }
 
 fn import2() -> fmi::fmi2::import::Fmi2Import {

@@ -13,21 +13,16 @@
 //! of another version, corrupted or inconsistent; freeing a NULL instance;
 //! freeing an FMU state twice; calls after fmi2Terminate and after an error.
 //! Each must give the status FMI prescribes and, for a refusal, a log line.
-//!
-//! The FMU is built (`cargo run --release -p fmu-build`) when it is missing
-//! or older than the sources, unless TAILBOOM_NO_FMU_BUILD is set.
 
 use fmi::fmi2::CallbackFunctions;
 use libloading::Library;
 use log::{Level, LevelFilter};
 use std::collections::HashMap;
 use std::ffi::{c_char, c_int, CString};
-use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::ptr::{null, null_mut};
-use std::sync::{Once, OnceLock};
-use std::time::{Duration, Instant, SystemTime};
+use std::sync::OnceLock;
+use std::time::Instant;
 use tailboom::fmi::abi::{fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Status, fmi2String};
 use tailboom::fmi::calls::{Call, Version};
 use tailboom::fmi::instance::Phase;
@@ -37,9 +32,8 @@ const OK: fmi2Status = 0;
 const ERROR: fmi2Status = 3;
 const TEST_NAME: &str = "packed_fmu_survives_every_probe";
 
-#[path = "common/children.rs"]
-mod children;
-use children::{DIR_ENV, PROBE_ENV};
+mod common;
+use common::children::{self, DIR_ENV, PROBE_ENV};
 
 // =================================================================== parent
 
@@ -49,7 +43,8 @@ fn packed_fmu_survives_every_probe() {
         child(&name);
         return;
     }
-    let dir = unpack(&packed_fmu());
+    let entries = [("binaries/linux64/TailBoom.so", "TailBoom.so"), ("modelDescription.xml", "modelDescription.xml")];
+    let dir = common::unpack(&common::packed_fmu(), "robustness", &entries);
     let probes = probes();
     let names: Vec<String> = probes.iter().map(|p| p.name.clone()).collect();
     drop(probes);
@@ -72,83 +67,6 @@ fn packed_fmu_survives_every_probe() {
     assert!(failures.is_empty(), "{} of {} probes failed:\n{}", failures.len(), names.len(), failures.join("\n"));
 }
 
-/// Newest modification time under `path` (files only).
-fn newest(path: &Path) -> SystemTime {
-    let meta = std::fs::metadata(path).expect("source path");
-    if meta.is_file() {
-        return meta.modified().unwrap();
-    }
-    std::fs::read_dir(path).unwrap().map(|e| newest(&e.unwrap().path())).max().unwrap_or(SystemTime::UNIX_EPOCH)
-}
-
-/// target/fmu/TailBoom.fmu, built once if it is missing or older than the sources.
-fn packed_fmu() -> PathBuf {
-    static BUILD: Once = Once::new();
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let fmu = root.join("target/fmu/TailBoom.fmu");
-    BUILD.call_once(|| {
-        let sources =
-            ["src", "fmu-build/src", "Cargo.toml", "Cargo.lock"].map(|p| newest(&root.join(p))).into_iter().max();
-        let why = match std::fs::metadata(&fmu).and_then(|m| m.modified()) {
-            Err(_) => Some("missing"),
-            Ok(built) if sources.is_some_and(|s| s > built) && std::env::var_os("TAILBOOM_NO_FMU_BUILD").is_none() => {
-                Some("older than the sources")
-            }
-            Ok(_) => None,
-        };
-        if let Some(why) = why {
-            eprintln!("robustness: {} is {why}: running `cargo run --release -p fmu-build`", fmu.display());
-            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-            let status = Command::new(cargo)
-                .current_dir(root)
-                .args(["run", "--release", "-p", "fmu-build"])
-                .status()
-                .expect("running cargo");
-            assert!(status.success(), "cargo run --release -p fmu-build failed");
-        }
-    });
-    assert!(fmu.exists(), "{} was not built", fmu.display());
-    fmu
-}
-
-/// Unpacks the binary and the description into a fresh temporary directory.
-fn unpack(fmu: &Path) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tailboom-robustness-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    // The FMU may be being rewritten by a concurrent build: retry a little.
-    for attempt in 0.. {
-        let bytes = std::fs::read(fmu).unwrap_or_default();
-        let unpacked = zip::ZipArchive::new(std::io::Cursor::new(bytes)).and_then(|mut zip| {
-            for (entry, file) in
-                [("binaries/linux64/TailBoom.so", "TailBoom.so"), ("modelDescription.xml", "modelDescription.xml")]
-            {
-                let mut data = Vec::new();
-                zip.by_name(entry)?.read_to_end(&mut data)?;
-                std::fs::write(dir.join(file), data)?;
-            }
-            Ok(())
-        });
-        match unpacked {
-            Ok(()) => break,
-            Err(e) if attempt < 10 => {
-                eprintln!("robustness: unpacking {} failed ({e}), retrying", fmu.display());
-                std::thread::sleep(Duration::from_secs(1));
-            }
-            Err(e) => panic!("cannot unpack {}: {e}", fmu.display()),
-        }
-    }
-    let description = std::fs::read_to_string(dir.join("modelDescription.xml")).unwrap();
-    let packed = attribute(&description, "guid").expect("a guid attribute");
-    if packed != tailboom::fmi::xml::guid() {
-        eprintln!(
-            "robustness: WARNING: the packed FMU's GUID {packed} is not the sources' {}: the FMU is stale",
-            tailboom::fmi::xml::guid()
-        );
-    }
-    dir
-}
-
 /// The value of `name="..."` in the first element that has it.
 fn attribute(text: &str, name: &str) -> Option<String> {
     let key = format!(" {name}=\"");
@@ -159,9 +77,7 @@ fn attribute(text: &str, name: &str) -> Option<String> {
 
 // ==================================================================== child
 
-#[path = "common/log_lines.rs"]
-mod log_lines;
-use log_lines::{LINES, RECORDER};
+use common::log_lines::{LINES, RECORDER};
 
 fn child(name: &str) {
     log::set_logger(&RECORDER).expect("one logger");
@@ -183,9 +99,7 @@ fn child(name: &str) {
     }
 }
 
-#[path = "common/fmi_api.rs"]
-mod fmi_api;
-use fmi_api::Api;
+use common::fmi_api::Api;
 
 /// The loaded FMU: its functions, GUID and value references (from its own
 /// modelDescription.xml, not from the sources).

@@ -21,17 +21,13 @@
 mod common;
 
 use std::ffi::{c_char, c_void, CStr, CString};
-use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::ptr::{null, null_mut};
 use std::sync::{Mutex, OnceLock};
 use std::time::Instant;
 
-#[path = "common/children.rs"]
-mod children;
-#[path = "common/fmi3_api.rs"]
-mod fmi3_api;
-use fmi3_api::Api3;
+use common::children;
+use common::fmi3_api::Api3;
 use tailboom::fmi::abi::fmi3::{fmi3FMUState, fmi3Instance, fmi3LogMessageCallback as Logger};
 
 const OK: i32 = 0;
@@ -43,7 +39,8 @@ fn packed_fmi3_fmu_survives_every_probe() {
     if let Ok(name) = std::env::var(children::PROBE_ENV) {
         return child(&name);
     }
-    let dir = unpack(&common::packed_fmu().parent().expect("target/fmu").join("fmi3/TailBoom.fmu"));
+    let entries = [("binaries/x86_64-linux/TailBoom.so", "TailBoom.so"), ("modelDescription.xml", "md.xml")];
+    let dir = common::unpack(&common::packed_fmi3_fmu(), "robustness3", &entries);
     let names: Vec<String> = probes().iter().map(|(name, _)| name.to_string()).collect();
     let started = Instant::now();
     let failures = children::run(TEST_NAME, &names, &dir);
@@ -55,20 +52,6 @@ fn packed_fmi3_fmu_survives_every_probe() {
     );
     let _ = std::fs::remove_dir_all(&dir);
     assert!(failures.is_empty(), "{} of {} probes failed:\n{}", failures.len(), names.len(), failures.join("\n"));
-}
-
-/// The binary and the description, in a fresh temporary directory.
-fn unpack(fmu: &Path) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tailboom-robustness3-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).expect("the FMI 3.0 FMU")).expect("a zip");
-    for (entry, file) in [("binaries/x86_64-linux/TailBoom.so", "TailBoom.so"), ("modelDescription.xml", "md.xml")] {
-        let mut data = Vec::new();
-        zip.by_name(entry).expect(entry).read_to_end(&mut data).unwrap();
-        std::fs::write(dir.join(file), data).unwrap();
-    }
-    dir
 }
 
 // ==================================================================== child

@@ -2,25 +2,9 @@
 //! prints and writes against the paper (and the model's known values), not
 //! just its exit code.
 
-use std::path::PathBuf;
-use std::process::Command;
+mod common;
 
-/// Runs in the workspace root, where the default target/fmu/TailBoom.fmu
-/// lives (the CLI packs it first if it is missing).
-fn tailboom(args: &[&str]) -> String {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let out =
-        Command::new(env!("CARGO_BIN_EXE_tailboom")).args(args).current_dir(root).output().expect("running tailboom");
-    let stdout = String::from_utf8(out.stdout).expect("utf-8 output");
-    assert!(out.status.success(), "tailboom {args:?} failed:\n{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
-    stdout
-}
-
-fn out_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tailboom-cli-test-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{dir as out_dir, run, tailboom};
 
 /// The numbers on a line (a leading sign and decimals included).
 fn numbers(line: &str) -> Vec<f64> {
@@ -95,10 +79,7 @@ fn modes_of_a_real_boom_take_its_parameters() {
     assert!((first[1] - 6.03).abs() < 0.01 && (first[2] - 8.05).abs() < 0.01, "{first:?}");
     assert!(text.contains("warning: mode 1 at"), "f1 = 6.03 Hz sits 0.1 % above 1/rev:\n{text}");
     assert!(out.join("modes.png").exists());
-    let bad = Command::new(env!("CARGO_BIN_EXE_tailboom"))
-        .args(["modes", "--set", "mass[1].x=9", "--set", "mass[1].m=3"])
-        .output()
-        .unwrap();
+    let bad = run(&["modes", "--set", "mass[1].x=9", "--set", "mass[1].m=3"]);
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("mass[1].x = 9"), "{}", String::from_utf8_lossy(&bad.stderr));
 }

@@ -1,43 +1,11 @@
 //! `tailboom fatigue`, `sweep` and `--set` as scripts use them: the files they
 //! write, checked against the ASTM example, closed forms and single runs.
 
+mod common;
+
+use common::{dir, read, run, s, tailboom};
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn run(args: &[&str]) -> Output {
-    let out = Command::new(env!("CARGO_BIN_EXE_tailboom")).args(args).current_dir(root()).output();
-    out.expect("running tailboom")
-}
-
-fn tailboom(args: &[&str]) -> String {
-    let out = run(args);
-    let stdout = String::from_utf8(out.stdout).expect("utf-8 output");
-    assert!(out.status.success(), "tailboom {args:?} failed:\n{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
-    stdout
-}
-
-fn dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tailboom-fs-test-{}-{name}", std::process::id()));
-    std::fs::remove_dir_all(&dir).ok();
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// A CSV file as (header, rows of fields).
-fn read(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut r = csv::Reader::from_path(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let header = r.headers().unwrap().iter().map(String::from).collect();
-    (header, r.records().map(|rec| rec.unwrap().iter().map(String::from).collect()).collect())
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
+use std::path::Path;
 
 #[test]
 fn fatigue_counts_the_astm_e1049_example() {
