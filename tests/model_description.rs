@@ -157,3 +157,34 @@ fn state_derivatives_depend_on_their_mode_and_their_family_inputs() {
     let der = table().iter().find(|v| v.name == "der(q_tor[5])").unwrap();
     assert_eq!(table()[der.derivative_of.unwrap() as usize].name, "q_tor[5]");
 }
+
+/// FMI Library (FMUComplianceChecker, PyFMI and the tools built on it) skips a
+/// `<ModelExchange>` that follows `<CoSimulation>`, though the schema allows
+/// either order: every FMI 2.0 and 3.0 description puts Model Exchange first,
+/// and right after the root element, as the standard's examples do.
+#[test]
+fn model_exchange_comes_before_co_simulation() {
+    use tailboom::fmi::model::MODELS;
+    for model in MODELS {
+        for (version, xml) in [("2.0", model.description_xml()), ("3.0", model.description_xml3())] {
+            let elements: Vec<&str> = xml
+                .lines()
+                .map(str::trim_start)
+                .filter_map(|l| l.strip_prefix('<'))
+                .filter(|l| !l.starts_with(['?', '/']))
+                .map(|l| l.split([' ', '>', '/']).next().unwrap_or(""))
+                .collect();
+            let (me, cs) = (
+                elements.iter().position(|e| *e == "ModelExchange"),
+                elements.iter().position(|e| *e == "CoSimulation"),
+            );
+            let what = format!("{} FMI {version}: elements {:?}", model.name, &elements[..4.min(elements.len())]);
+            assert_eq!(elements[0], "fmiModelDescription", "{what}");
+            match (me, cs) {
+                (Some(me), Some(cs)) => assert!(me == 1 && cs == 2, "{what}"),
+                (None, Some(cs)) => assert!(cs == 1 && !model.model_exchange, "{what}"),
+                _ => panic!("{what}: no CoSimulation element"),
+            }
+        }
+    }
+}

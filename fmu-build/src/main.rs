@@ -4,13 +4,16 @@
 //! target/fmu/fmi3/TailBoom.fmu and target/fmu/fmi3/RotorLoad.fmu (FMI 3.0):
 //! the same library, which serves both models in both versions. With
 //! `--update-description` it also rewrites the committed descriptions in
-//! modelDescription/.
+//! modelDescription/. Each `--defaults FILE.json` also packs a variant of a
+//! model with other start values, target/fmu/NAME.fmu and
+//! target/fmu/fmi3/NAME.fmu, the file in its resources/ (docs/variants.md).
 
 use anyhow::{bail, Context, Result};
 use object::{Object, ObjectSymbol};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use tailboom::fmi::defaults::{self, Defaults};
 use tailboom::fmi::model::{Model, MODELS};
 
 /// Every function of FMI 3.0 (fmi3Functions.h), whitespace-separated.
@@ -96,15 +99,30 @@ fn main() -> Result<()> {
             println!("wrote {}", path.display());
         }
     }
+    let variants = variants()?;
     let library = build_library(&root)?;
     check_exports(&library)?;
-    for model in MODELS {
+    let packs = MODELS.into_iter().map(|m| (m, None)).chain(variants.iter().map(|(m, text)| (m, Some(text.as_str()))));
+    for (model, defaults) in packs {
         for version in [Fmi::V2, Fmi::V3] {
-            let fmu = pack(&root, &library, model, version)?;
+            let fmu = pack(&root, &library, model, defaults, version)?;
             println!("packed {}", fmu.display());
         }
     }
     Ok(())
+}
+
+/// The variants the `--defaults FILE` arguments describe, with each file's text.
+fn variants() -> Result<Vec<(Model, String)>> {
+    let args: Vec<String> = std::env::args().collect();
+    let files = args.windows(2).filter(|w| w[0] == "--defaults").map(|w| PathBuf::from(&w[1]));
+    let read = |path: PathBuf| -> Result<(Model, String)> {
+        let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+        let defaults: Defaults = serde_json::from_str(&text).with_context(|| format!("{}", path.display()))?;
+        let model = defaults.variant().map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+        Ok((model, text))
+    };
+    files.map(read).collect()
 }
 
 /// Where a model's description is committed, relative to the workspace.
@@ -149,21 +167,30 @@ enum Fmi {
     V3,
 }
 
-/// Packs `model` for FMI `version`: FMI 2.0 in target/fmu, 3.0 in target/fmu/fmi3.
-fn pack(root: &Path, library: &Path, model: &Model, version: Fmi) -> Result<PathBuf> {
+/// Packs `model` for FMI `version`: FMI 2.0 in target/fmu, 3.0 in
+/// target/fmu/fmi3, a variant with its `defaults` file in resources/. The
+/// FMU is written beside its place and renamed into it, so that a reader
+/// never sees half an FMU.
+fn pack(root: &Path, library: &Path, model: &Model, defaults: Option<&str>, version: Fmi) -> Result<PathBuf> {
     let id = model.identifier;
     let (dir, description, platform) = match version {
         Fmi::V2 => (root.join("target/fmu"), model.description_xml(), "linux64"),
         Fmi::V3 => (root.join("target/fmu/fmi3"), model.description_xml3(), "x86_64-linux"),
     };
     std::fs::create_dir_all(&dir)?;
-    let path = dir.join(format!("{id}.fmu"));
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
+    let path = dir.join(format!("{}.fmu", model.name));
+    let partial = path.with_extension("fmu.part");
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&partial)?);
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     zip.start_file("modelDescription.xml", options)?;
     zip.write_all(description.as_bytes())?;
     zip.start_file(format!("binaries/{platform}/{id}.so"), options.unix_permissions(0o755))?;
     zip.write_all(&std::fs::read(library)?)?;
+    if let Some(text) = defaults {
+        zip.start_file(format!("resources/{}", defaults::FILE), options)?;
+        zip.write_all(text.as_bytes())?;
+    }
     zip.finish()?;
+    std::fs::rename(&partial, &path)?;
     Ok(path)
 }

@@ -4,6 +4,7 @@
 
 pub mod abi;
 pub mod calls;
+pub mod defaults;
 pub mod instance;
 pub mod model;
 pub mod readout;

@@ -5,14 +5,19 @@
 //! ships this same library under its own name.
 
 use super::variables::arrays::Arrays;
-use super::variables::{self, Input, Kind, Output, Role, Variable};
+use super::variables::{self, Input, Kind, Output, Role, Value, Variable};
 use crate::physics::boom::BoomConfig;
 use std::sync::OnceLock;
 
 pub struct Model {
+    /// The binary's name: `modelIdentifier`.
     pub identifier: &'static str,
+    /// `modelName`: the identifier, or a packed variant's own name.
+    pub name: &'static str,
     pub description: &'static str,
     build: fn() -> Vec<Variable>,
+    /// Start values that replace the table's: a packed variant's defaults.
+    starts: Vec<(String, Value)>,
     table: OnceLock<Vec<Variable>>,
     /// The physics configuration the parameters start from.
     pub base: fn() -> BoomConfig,
@@ -34,10 +39,12 @@ pub struct Model {
 
 pub static TAIL_BOOM: Model = Model {
     identifier: "TailBoom",
+    name: "TailBoom",
     description: "Helicopter tail-boom vibrations: modal Euler-Bernoulli beam in vertical and lateral bending \
                   and in torsion (Batrakov et al. 2017, with taper, concentrated masses, a flexible root and a \
                   moving fuselage), exact modal integration",
     build: variables::tail_boom,
+    starts: Vec::new(),
     table: OnceLock::new(),
     base: BoomConfig::default,
     has_inputs: true,
@@ -53,9 +60,11 @@ pub static TAIL_BOOM: Model = Model {
 
 pub static ROTOR_LOAD: Model = Model {
     identifier: "RotorLoad",
+    name: "RotorLoad",
     description: "The main-rotor load on a helicopter tail boom of Batrakov et al. (2017), eq. (2): \
                   total and per-strip vertical load for TailBoom's inputs, and the tail rotor's thrust and torque",
     build: variables::rotor_load,
+    starts: Vec::new(),
     table: OnceLock::new(),
     base: rotor_base,
     has_inputs: false,
@@ -81,7 +90,70 @@ fn rotor_base() -> BoomConfig {
 impl Model {
     /// The variable table, vr = index.
     pub fn table(&self) -> &[Variable] {
-        self.table.get_or_init(self.build)
+        self.table.get_or_init(|| {
+            let mut table = (self.build)();
+            for (name, value) in &self.starts {
+                let row = table.iter_mut().find(|v| &v.name == name).expect("checked by Model::variant");
+                row.start = Some(*value);
+            }
+            table
+        })
+    }
+
+    /// This model with other start values, under its own name and
+    /// description: a packed variant of it. Each start must be a parameter's,
+    /// of its type and within its range, and accepted by it.
+    pub fn variant(&self, name: &str, description: &str, starts: Vec<(String, Value)>) -> Result<Model, String> {
+        let mut config = (self.base)();
+        for (key, value) in &starts {
+            let row = self.by_name(key).ok_or_else(|| format!("{key}: no such variable in {}", self.identifier))?;
+            let Role::Parameter { apply, .. } = row.role else {
+                return Err(format!("{key}: not a parameter, so it has no start value to set"));
+            };
+            let problem = if value.kind() != row.kind {
+                Some(format!("must be a {:?}", row.kind))
+            } else if !value.as_f64().is_finite() {
+                Some("must be finite".into())
+            } else if row.min.is_some_and(|m| value.as_f64() < m) || row.max.is_some_and(|m| value.as_f64() > m) {
+                Some(format!("must lie in [{}, {}]", row.min.unwrap_or(f64::MIN), row.max.unwrap_or(f64::MAX)))
+            } else {
+                apply(&mut config, *value).err().map(|e| e.to_string())
+            };
+            if let Some(why) = problem {
+                return Err(format!("{key} = {}: {why}", value.as_f64()));
+            }
+        }
+        // The defaults together must make a boom, as they will at initialization.
+        crate::physics::boom::Boom::new(config).map_err(|e| format!("these start values: {e}"))?;
+        let leak = |s: &str| -> &'static str { Box::leak(s.to_owned().into_boxed_str()) };
+        Ok(Model { name: leak(name), description: leak(description), starts, ..self.blank() })
+    }
+
+    /// A copy of this model's definition with nothing computed yet.
+    fn blank(&self) -> Model {
+        Model {
+            identifier: self.identifier,
+            name: self.name,
+            description: self.description,
+            build: self.build,
+            starts: self.starts.clone(),
+            table: OnceLock::new(),
+            base: self.base,
+            has_inputs: self.has_inputs,
+            model_exchange: self.model_exchange,
+            xml: OnceLock::new(),
+            guid: OnceLock::new(),
+            arrays: OnceLock::new(),
+            outputs: OnceLock::new(),
+            inputs: OnceLock::new(),
+            xml3: OnceLock::new(),
+            token: OnceLock::new(),
+        }
+    }
+
+    /// The start values this model sets apart from its base's.
+    pub fn starts(&self) -> &[(String, Value)] {
+        &self.starts
     }
 
     pub fn by_vr(&self, vr: u32) -> Option<&Variable> {

@@ -4,8 +4,9 @@
 
 use super::{c_text, fmu_state, free_component, new_component, slice, slice_mut, OK};
 use crate::fmi::calls::{Call, Version};
+use crate::fmi::defaults;
 use crate::fmi::instance::{refuse, Instance, Interface, Outcome, Phase, Status};
-use crate::fmi::model::{MODELS, TAIL_BOOM};
+use crate::fmi::model::{Model, TAIL_BOOM};
 use crate::fmi::variables::{Kind, Value};
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::panic::catch_unwind;
@@ -59,7 +60,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: fmi2String,
     fmu_type: c_int,
     fmu_guid: fmi2String,
-    _resource_location: fmi2String,
+    resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -85,8 +86,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
         });
         // SAFETY: NUL-terminated when non-null.
         let given = (!fmu_guid.is_null()).then(|| unsafe { CStr::from_ptr(fmu_guid) }.to_string_lossy().into_owned());
-        let model = given.as_deref().and_then(|g| MODELS.into_iter().find(|m| m.guid() == g));
-        let model_or_default = model.unwrap_or(&TAIL_BOOM);
+        // SAFETY: NUL-terminated when non-null.
+        let resources = (!resource_location.is_null())
+            .then(|| unsafe { CStr::from_ptr(resource_location) }.to_string_lossy().into_owned())
+            .and_then(|uri| defaults::folder_of_uri(&uri));
+        let model = given.as_deref().map(|g| defaults::find(g, resources.as_deref(), Model::guid));
+        let model_or_default = model.as_ref().and_then(|m| m.as_ref().ok()).copied().unwrap_or(&TAIL_BOOM);
         let interface = if fmu_type == MODEL_EXCHANGE { Interface::ModelExchange } else { Interface::CoSimulation };
         let inst =
             Instance::new(name.clone().unwrap_or_default(), model_or_default, (interface, V), sink, logging_on != 0);
@@ -99,9 +104,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ))
         } else if fmu_type != CO_SIMULATION && fmu_type != MODEL_EXCHANGE {
             Some(format!("fmuType {fmu_type}: neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"))
-        } else if let Some(given) = given.as_ref().filter(|_| model.is_none()) {
-            let known: Vec<String> = MODELS.iter().map(|m| format!("{} {}", m.identifier, m.guid())).collect();
-            Some(format!("fmuGUID {given} does not match this FMU ({})", known.join(", ")))
+        } else if let Some(Err(why)) = &model {
+            Some(format!("fmuGUID {why}"))
         } else {
             given.is_none().then(|| "fmuGUID is NULL".to_string())
         };

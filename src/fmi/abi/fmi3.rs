@@ -7,6 +7,7 @@
 
 use super::{c_text, fmu_state, free_component, new_component, slice, slice_mut, OK};
 use crate::fmi::calls::{Call, Version};
+use crate::fmi::defaults;
 use crate::fmi::instance::{refuse, Instance, Interface, Outcome, Status};
 use crate::fmi::model::{Model, MODELS};
 use crate::fmi::variables::{Kind, Value};
@@ -53,6 +54,7 @@ unsafe fn text(p: fmi3String) -> Option<String> {
 unsafe fn instantiate(
     name: fmi3String,
     token: fmi3String,
+    resources: fmi3String,
     interface: Interface,
     logging_on: fmi3Boolean,
     env: fmi3InstanceEnvironment,
@@ -61,7 +63,7 @@ unsafe fn instantiate(
 ) -> fmi3Instance {
     catch_unwind(|| {
         // SAFETY: NUL-terminated when non-null.
-        let (name, given) = unsafe { (text(name), text(token)) };
+        let (name, given, resources) = unsafe { (text(name), text(token), text(resources)) };
         let sink = Box::new(move |status: Status, category: &str, message: &str| {
             let (category, message) = (c_text(category), c_text(message));
             if let Some(logger) = logger {
@@ -69,21 +71,17 @@ unsafe fn instantiate(
                 unsafe { logger(env, status as fmi3Status, category.as_ptr(), message.as_ptr()) };
             }
         });
-        let model = given.as_deref().and_then(|g| MODELS.into_iter().find(|m| m.token() == g));
-        let model_or_default: &'static Model = model.unwrap_or(MODELS[0]);
+        let resources = resources.map(std::path::PathBuf::from);
+        let model = given.as_deref().map(|g| defaults::find(g, resources.as_deref(), Model::token));
+        let model_or_default = model.as_ref().and_then(|m| m.as_ref().ok()).copied().unwrap_or(MODELS[0]);
         let inst =
             Instance::new(name.clone().unwrap_or_default(), model_or_default, (interface, V), sink, logging_on != 0);
         let problem = if name.is_none() {
             Some("instanceName is NULL".to_string())
         } else if given.is_none() {
             Some("instantiationToken is NULL".to_string())
-        } else if model.is_none() {
-            let known: Vec<String> = MODELS.iter().map(|m| format!("{} {}", m.identifier, m.token())).collect();
-            Some(format!(
-                "instantiationToken {} does not match this FMU ({})",
-                given.unwrap_or_default(),
-                known.join(", ")
-            ))
+        } else if let Some(Err(why)) = &model {
+            Some(format!("instantiationToken {why}"))
         } else if interface == Interface::ModelExchange && !model_or_default.model_exchange {
             Some(format!("{} is a Co-Simulation FMU only", model_or_default.identifier))
         } else {
@@ -109,20 +107,20 @@ unsafe fn instantiate(
 pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     name: fmi3String,
     token: fmi3String,
-    _resource_path: fmi3String,
+    resource_path: fmi3String,
     _visible: fmi3Boolean,
     logging_on: fmi3Boolean,
     env: fmi3InstanceEnvironment,
     logger: Option<fmi3LogMessageCallback>,
 ) -> fmi3Instance {
-    unsafe { instantiate(name, token, Interface::ModelExchange, logging_on, env, logger, None) }
+    unsafe { instantiate(name, token, resource_path, Interface::ModelExchange, logging_on, env, logger, None) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     name: fmi3String,
     token: fmi3String,
-    _resource_path: fmi3String,
+    resource_path: fmi3String,
     _visible: fmi3Boolean,
     logging_on: fmi3Boolean,
     event_mode_used: fmi3Boolean,
@@ -140,7 +138,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             format!("{n_required_intermediate} required intermediate variables, but TailBoom provides no intermediate update")
         })
     };
-    unsafe { instantiate(name, token, Interface::CoSimulation, logging_on, env, logger, extra) }
+    unsafe { instantiate(name, token, resource_path, Interface::CoSimulation, logging_on, env, logger, extra) }
 }
 
 #[no_mangle]

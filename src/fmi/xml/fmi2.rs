@@ -7,7 +7,7 @@ pub(super) fn write(model: &Model, guid: &str) -> String {
     let (version, tool) = (env!("CARGO_PKG_VERSION"), tool());
     let mut x = document(&[
         ("fmiVersion", "2.0"),
-        ("modelName", model.identifier),
+        ("modelName", model.name),
         ("guid", guid),
         ("description", model.description),
         ("version", version),
@@ -15,6 +15,24 @@ pub(super) fn write(model: &Model, guid: &str) -> String {
         ("variableNamingConvention", "structured"),
         ("numberOfEventIndicators", "0"),
     ]);
+    // Model Exchange first: the standard's own example puts it there, and FMI
+    // Library (FMUComplianceChecker, PyFMI) skips a ModelExchange element that
+    // follows CoSimulation, although the schema allows either order.
+    if model.model_exchange {
+        x.empty(
+            "ModelExchange",
+            &[
+                ("modelIdentifier", model.identifier),
+                ("needsExecutionTool", "false"),
+                ("completedIntegratorStepNotNeeded", "true"),
+                ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                ("canNotUseMemoryManagementFunctions", "true"),
+                ("canGetAndSetFMUstate", "true"),
+                ("canSerializeFMUstate", "true"),
+                ("providesDirectionalDerivative", "true"),
+            ],
+        );
+    }
     x.empty(
         "CoSimulation",
         &[
@@ -31,21 +49,6 @@ pub(super) fn write(model: &Model, guid: &str) -> String {
             ("providesDirectionalDerivative", flag(model.has_inputs)),
         ],
     );
-    if model.model_exchange {
-        x.empty(
-            "ModelExchange",
-            &[
-                ("modelIdentifier", model.identifier),
-                ("needsExecutionTool", "false"),
-                ("completedIntegratorStepNotNeeded", "true"),
-                ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                ("canNotUseMemoryManagementFunctions", "true"),
-                ("canGetAndSetFMUstate", "true"),
-                ("canSerializeFMUstate", "true"),
-                ("providesDirectionalDerivative", "true"),
-            ],
-        );
-    }
     definitions(&mut x, |_| {});
     x.open("ModelVariables", &[]);
     model.table().iter().for_each(|v| variable(&mut x, v));

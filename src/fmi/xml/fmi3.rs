@@ -10,7 +10,7 @@ pub(super) fn write(model: &Model, token: &str) -> String {
     let (version, tool) = (env!("CARGO_PKG_VERSION"), tool());
     let mut x = document(&[
         ("fmiVersion", "3.0"),
-        ("modelName", model.identifier),
+        ("modelName", model.name),
         ("instantiationToken", token),
         ("description", model.description),
         ("version", version),
