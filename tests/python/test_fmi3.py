@@ -10,10 +10,11 @@ from xml.etree import ElementTree
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 from conftest import H_DEG, ROOT
+from instances import start
 
 FMU3 = ROOT / "target" / "fmu" / "fmi3" / "TailBoom.fmu"
 VARIANT3 = {"gamma": -0.02914, "paperRoots": True, "rotor.enabled": True}
@@ -106,34 +107,9 @@ def test_simulate_fmu_records_the_w_array(fmu3, fmu):
 # (d) low-level FMU3Slave: the q_z array in, the w array out, against FMI 2
 
 
-def started(path, model, name, version, booleans=()):
-    """An instance of `model` in `path` through fmpy (FMU3Slave or FMU2Slave),
-    the Booleans named in `booleans` set true, initialized at t = 0."""
-    from fmpy.fmi2 import FMU2Slave
-    from fmpy.fmi3 import FMU3Slave
-
-    md = read_model_description(path)
-    slave = (FMU3Slave if version == 3 else FMU2Slave)(
-        guid=md.guid, unzipDirectory=extract(path), modelIdentifier=model, instanceName=name)
-    slave.instantiate()
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    if booleans:
-        slave.setBoolean([vr[b] for b in booleans], [True] * len(booleans))
-    if version == 3:
-        slave.enterInitializationMode(startTime=0.0)
-    else:
-        slave.setupExperiment(startTime=0.0)
-        slave.enterInitializationMode()
-    slave.exitInitializationMode()
-    return slave, vr
-
-
-def slave3(fmu3, name):
-    return started(fmu3, "TailBoom", name, 3, booleans=["rotor.enabled"])
-
-
-def slave2(fmu, name):
-    return started(fmu, "TailBoom", name, 2, booleans=["rotor.enabled"])
+def rotor_on(path, name):
+    inst, vr, _, _ = start(path, name, {"rotor.enabled": True})
+    return inst, vr
 
 
 def loads(k):
@@ -142,8 +118,8 @@ def loads(k):
 
 
 def test_array_input_and_output_equal_fmi2_elementwise(fmu3, fmu):
-    s3, vr3 = slave3(fmu3, "arrays3")
-    s2, vr2 = slave2(fmu, "arrays2")
+    s3, vr3 = rotor_on(fmu3, "arrays3")
+    s2, vr2 = rotor_on(fmu, "arrays2")
     qz2 = [vr2[f"q_z[{i}]"] for i in range(1, STRIPS + 1)]
     w2 = [vr2[f"w[{i}]"] for i in range(1, STRIPS + 1)]
     q2 = [vr2[f"q[{i}]"] for i in range(1, MODES + 1)]
@@ -173,7 +149,7 @@ def test_array_input_and_output_equal_fmi2_elementwise(fmu3, fmu):
 
 
 def test_fmu_state_round_trip_is_bit_identical(fmu3):
-    s, vr = slave3(fmu3, "state")
+    s, vr = rotor_on(fmu3, "state")
     out = [vr["tip.w"], vr["root.M"], vr["root.strain"]]
 
     def run(start, n=100):
@@ -212,8 +188,8 @@ def test_fmu_state_round_trip_is_bit_identical(fmu3):
 def test_rotorload_fmi3_drives_tailboom_as_fmi2_does(fmu3, fmu):
     rotor3, rotor2 = FMU3.with_name("RotorLoad.fmu"), pathlib.Path(fmu).with_name("RotorLoad.fmu")
     assert validate_fmu(str(rotor3)) == []
-    (r3, rv3), (b3, bv3) = (started(str(rotor3), "RotorLoad", "r3", 3), started(fmu3, "TailBoom", "b3", 3))
-    (r2, rv2), (b2, bv2) = (started(str(rotor2), "RotorLoad", "r2", 2), started(fmu, "TailBoom", "b2", 2))
+    (r3, rv3, _, _), (b3, bv3, _, _) = start(rotor3, "r3", model="RotorLoad"), start(fmu3, "b3")
+    (r2, rv2, _, _), (b2, bv2, _, _) = start(rotor2, "r2", model="RotorLoad"), start(fmu, "b2")
     strips2 = [f"q_z[{i}]" for i in range(1, STRIPS + 1)]
     peak = 0.0
     for k in range(200):

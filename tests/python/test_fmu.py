@@ -9,6 +9,7 @@ from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
 from conftest import H_DEG
+from instances import start
 
 VARIANT3 = {"gamma": -0.02914, "paperRoots": True, "rotor.enabled": True}
 
@@ -53,27 +54,13 @@ def test_constant_load_result_does_not_depend_on_the_step(fmu):
         assert abs(fine[name] - coarse[name]) <= 1e-12 * abs(fine[name]), name
 
 
-def slave(fmu, name):
-    """An initialized fmpy FMU2Slave and its name -> value reference map."""
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-
-    md = read_model_description(fmu)
-    inst = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="TailBoom", instanceName=name)
-    inst.instantiate()
-    inst.setupExperiment(startTime=0.0)
-    inst.enterInitializationMode()
-    inst.exitInitializationMode()
-    return inst, {v.name: v.valueReference for v in md.modelVariables}
-
-
 def test_input_derivatives_make_a_ramp_exact(fmu):
     # F_z = 2000 t held linear over each step (fmi2SetRealInputDerivatives):
     # exact for a ramp, so a coarse and a fine step give the same answer.
     # (fmpy 0.3.32's simulate_fmu(set_input_derivatives=True) fails on its
     # own array shapes, hence the low-level API.)
     def final(h):
-        inst, vr = slave(fmu, f"ramp{h}")
+        inst, vr, _, _ = start(fmu, f"ramp{h}")
         n = int(round(1.0 / h))
         for k in range(n):
             inst.setReal([vr["F_z"]], [2000.0 * k * h])
@@ -92,7 +79,7 @@ def test_input_derivatives_make_a_ramp_exact(fmu):
 
 
 def final_without_derivatives(fmu):
-    inst, vr = slave(fmu, "zoh")
+    inst, vr, _, _ = start(fmu, "zoh")
     h = 0.05
     for k in range(20):
         inst.setReal([vr["F_z"]], [2000.0 * k * h])

@@ -4,11 +4,11 @@ directional derivatives as the A, B, C, D matrices, checked by finite
 differences of the derivatives and outputs."""
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Model
+from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 from conftest import H_DEG, ROOT
+from instances import start
 
 VARIANT3 = {"gamma": -0.02914, "paperRoots": True, "rotor.enabled": True}
 STATES = 60
@@ -40,17 +40,7 @@ def test_cvode_agrees_with_the_exact_steps_on_variant_3(fmu, version):
 
 
 def model(fmu, params):
-    md = read_model_description(fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    m = FMU2Model(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="TailBoom", instanceName="abcd")
-    m.instantiate()
-    m.setupExperiment(startTime=0.0)
-    m.enterInitializationMode()
-    for k, v in params.items():
-        (m.setBoolean if isinstance(v, bool) else m.setReal)([vr[k]], [v])
-    m.exitInitializationMode()
-    m.newDiscreteStates()
-    m.enterContinuousTimeMode()
+    m, vr, md, _ = start(fmu, "abcd", params, interface="me")
     return m, vr, [vr[d.variable.name] for d in md.derivatives], [vr[d.variable.derivative.name] for d in md.derivatives]
 
 

@@ -2,8 +2,8 @@
 difference of its output across tiny steps (Richardson-extrapolated), and a
 master extrapolating with them beats holding the output."""
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+
+from instances import start
 
 OUTPUTS = ["tip.w", "tip.w_dot", "tip.w_ddot", "root.M", "root.Q", "root.strain", "gauge[2].M", "w[7]", "q[2]",
            "tip.v", "root.M_lat", "tip.phi", "root.T", "root.tau", "root.strain_max", "gauge[3].strain_max"]
@@ -12,15 +12,7 @@ REAL = {"taper": True, "mass[1].m": 30.0, "mass[1].J": 3.0, "mass[1].Jx": 2.0, "
 
 
 def loaded(fmu):
-    md = read_model_description(fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="TailBoom", instanceName="derivatives")
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    for k, v in REAL.items():
-        (s.setBoolean if isinstance(v, bool) else s.setReal)([vr[k]], [v])
-    s.exitInitializationMode()
+    s, vr, _, _ = start(fmu, "derivatives", REAL)
     s.setReal([vr["F_y"], vr["T_tip"], vr["F_tip_z"]], [400.0, -300.0, 150.0])
     t = 0.0
     for _ in range(300):

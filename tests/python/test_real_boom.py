@@ -3,8 +3,9 @@ fmpy and libcosim: the new inputs' dependencies, a ramped root acceleration
 made exact by input derivatives, the frequency-placement warning, and the
 two masters agreeing."""
 import numpy as np
-from fmpy import read_model_description, simulate_fmu, extract
-from fmpy.fmi2 import FMU2Slave
+from fmpy import read_model_description, simulate_fmu
+
+from instances import start
 
 REAL = {"taper": True, "mass[1].m": 30.0, "mass[1].J": 3.0, "mass[2].m": 10.0, "mass[2].x": 2.6,
         "mass[2].J": 0.2, "root.compliance": 1e-7}
@@ -21,27 +22,11 @@ def test_model_structure_lists_the_root_motion_and_gauges(fmu):
     assert len(by_index) == len(md.modelVariables)
 
 
-def slave(fmu, name, params, log=None):
-    md = read_model_description(fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    inst = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="TailBoom", instanceName=name)
-    inst.instantiate(loggingOn=log is not None, callbacks=log)
-    inst.setupExperiment(startTime=0.0)
-    inst.enterInitializationMode()
-    for k, v in params.items():
-        if isinstance(v, bool):
-            inst.setBoolean([vr[k]], [v])
-        else:
-            inst.setReal([vr[k]], [v])
-    status = inst.exitInitializationMode()
-    return inst, vr, status
-
-
 def test_a_ramped_root_acceleration_is_exact_with_input_derivatives(fmu):
     rate = 20.0
 
     def final(h, ramp):
-        inst, vr, _ = slave(fmu, f"ramp{h}{ramp}", {**REAL, "zeta": 0.02})
+        inst, vr, _, _ = start(fmu, f"ramp{h}{ramp}", {**REAL, "zeta": 0.02})
         for k in range(int(round(0.5 / h))):
             inst.setReal([vr["root.a_z"]], [rate * k * h])
             if ramp:
@@ -76,7 +61,7 @@ def test_a_mode_near_a_rotor_order_is_a_warning_and_initialisation_succeeds(fmu)
     cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
     addLoggerProxy(byref(cb))  # formats the "%s" message natively (ctypes cannot read varargs)
     # The paper's boom: f2 = 50.46 Hz lies 4.7 % above 8/rev (48.18 Hz).
-    inst, vr, status = slave(fmu, "placement", {}, log=cb)
+    inst, vr, _, status = start(fmu, "placement", log=cb)
     assert status == 0, "a placement warning leaves the status OK"
     warnings = [m for s, c, m in lines if s == 1 and c == "logStatusWarning"]
     # Both bending planes have the same structure: each warns once; torsion is far off.

@@ -1,0 +1,41 @@
+"""The one way the tests start an fmpy instance of a packed FMU: FMI 2.0 or
+3.0, Co-Simulation or Model Exchange, with parameters set in initialization
+mode (Booleans by their Python type, every other value as a Real/Float64)."""
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi3 import FMU3Model, FMU3Slave
+
+CLASSES = {(2, "cs"): FMU2Slave, (3, "cs"): FMU3Slave, (2, "me"): FMU2Model, (3, "me"): FMU3Model}
+
+
+def start(path, name, params=None, *, model="TailBoom", interface="cs", log=None):
+    """An instance of `model` in the FMU at `path`, initialized at t = 0.
+
+    Returns (instance, name -> value reference, model description, status of
+    ExitInitializationMode). A Model Exchange instance is left in
+    continuous-time mode. `log` is fmpy's callbacks object, turning logging on.
+    """
+    path = str(path)
+    md = read_model_description(path)
+    version = 3 if md.fmiVersion.startswith("3") else 2
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    inst = CLASSES[version, interface](
+        guid=md.guid, unzipDirectory=extract(path), modelIdentifier=model, instanceName=name)
+    if version == 3:
+        inst.instantiate(loggingOn=log is not None)
+        inst.enterInitializationMode(startTime=0.0)
+    else:
+        inst.instantiate(loggingOn=log is not None, callbacks=log)
+        inst.setupExperiment(startTime=0.0)
+        inst.enterInitializationMode()
+    set_real = inst.setFloat64 if version == 3 else inst.setReal
+    for key, value in (params or {}).items():
+        (inst.setBoolean if isinstance(value, bool) else set_real)([vr[key]], [value])
+    status = inst.exitInitializationMode()
+    if interface == "me":
+        if version == 3:
+            inst.updateDiscreteStates()
+        else:
+            inst.newDiscreteStates()
+        inst.enterContinuousTimeMode()
+    return inst, vr, md, status
