@@ -1,8 +1,8 @@
 //! The two Rust runs of a compatibility model (scripts/compatibility.sh):
 //!
-//! - `cross_check reference DEFAULTS.json OPT IN.csv OUTPUTS OUT.csv`: the
-//!   exporter's own result, the model instance stepped in Rust with no C
-//!   ABI and no importer;
+//! - `cross_check reference DEFAULTS.json|MODEL OPT IN.csv OUTPUTS OUT.csv`:
+//!   the exporter's own result, the instance of a packed variant (or of a
+//!   model by its identifier) stepped in Rust, with no C ABI and no importer;
 //! - `cross_check fmi FMU OPT IN.csv OUTPUTS OUT.csv`: the packed FMU (FMI
 //!   2.0 or 3.0, Co-Simulation) run by the `fmi` crate.
 //!
@@ -18,6 +18,7 @@ use std::path::Path;
 use tailboom::fmi::calls::Version;
 use tailboom::fmi::defaults::Defaults;
 use tailboom::fmi::instance::{Instance, Interface};
+use tailboom::fmi::model::{Model, MODELS};
 
 /// One communication step of a master: inputs in, a step, outputs out.
 trait Slave {
@@ -121,9 +122,16 @@ struct Reference {
 
 impl Reference {
     fn new(defaults: &Path, inputs: &[String], outputs: &[&str], start: f64) -> Result<Reference> {
-        let text = std::fs::read_to_string(defaults).with_context(|| format!("reading {}", defaults.display()))?;
-        let defaults: Defaults = serde_json::from_str(&text).with_context(|| format!("{}", defaults.display()))?;
-        let model = Box::leak(Box::new(defaults.variant().map_err(anyhow::Error::msg)?));
+        let model: &'static Model = match MODELS.into_iter().find(|m| Path::new(m.identifier) == defaults) {
+            Some(model) => model,
+            None => {
+                let text =
+                    std::fs::read_to_string(defaults).with_context(|| format!("reading {}", defaults.display()))?;
+                let defaults: Defaults =
+                    serde_json::from_str(&text).with_context(|| format!("{}", defaults.display()))?;
+                Box::leak(Box::new(defaults.variant().map_err(anyhow::Error::msg)?))
+            }
+        };
         let sink = Box::new(|_, _: &str, message: &str| eprintln!("{message}"));
         let mut inst = Instance::new("reference".into(), model, (Interface::CoSimulation, Version::Fmi2), sink, false);
         let vr = |name: &str| model.by_name(name).map(|v| v.vr).with_context(|| format!("no variable {name}"));

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # All of TailBoom's tests, from a fresh machine: installs what they need,
-# runs the Rust tests, packs the FMU, and runs it in fmpy, libcosimpy and
-# fmutool, then valgrind on a native co-simulation.
+# runs the Rust tests, packs the FMU, writes the compatibility information
+# (scripts/compatibility.sh), runs the FMU in fmpy, libcosimpy and fmutool,
+# then valgrind on a native co-simulation.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TERM_COLOR=never
@@ -18,7 +19,10 @@ cargo build --release --example physics_trace
 echo "== tailboom CLI in release (the fatigue peer and Dask tests drive it)"
 cargo build --release -p tailboom-cli
 # an older .venv may predate the fatigue and Dask test dependencies
-.venv/bin/python -c "import rainflow, distributed" 2>/dev/null || .venv/bin/pip install -q -r tests/python/requirements.txt
+.venv/bin/python -c "import rainflow, distributed, scipy" 2>/dev/null || .venv/bin/pip install -q -r tests/python/requirements.txt
+
+echo "== compatibility information: target/compatibility in the FMI Cross-Check layout"
+scripts/compatibility.sh
 
 echo "== Python masters (fmpy, libcosimpy, fmutool)"
 .venv/bin/python -m pytest -q tests/python
