@@ -177,6 +177,8 @@ def deviation(result_csv, reference):
 def assemble(out):
     from fmpy.cross_check import validate_result
     shutil.rmtree(out, ignore_errors=True)
+    out.mkdir(parents=True)
+    shutil.copy(MODELS_DIR / "ReadMe.md", out / "ReadMe.md")
     version = exporter_version()
     failures, summary = [], []
     for model in models():

@@ -280,6 +280,45 @@ fn wrong_guid_is_refused_with_a_log_line() {
     assert_logged("null-guid", &["fmi2Instantiate", "fmuGUID is NULL"]);
 }
 
+/// A packed variant (`fmu-build --defaults`) is found by its GUID in the
+/// resources folder the master names, starts from its own values, and a
+/// broken defaults file is refused with a line naming the file and field.
+#[test]
+fn a_variant_is_found_by_its_resources_and_a_broken_one_refused() {
+    use tailboom::fmi::defaults::{Defaults, FILE};
+    let dir = std::env::temp_dir().join(format!("tailboom-variant-{} dir", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = r#"{"format": "tailboom-defaults", "version": 1, "model": "TailBoom", "name": "Stiff",
+                   "description": "a stiffer boom", "start": {"E": 1.1e11, "rotor.enabled": true}}"#;
+    let variant = serde_json::from_str::<Defaults>(text).unwrap().variant().unwrap();
+    std::fs::write(dir.join(FILE), text).unwrap();
+    // the URI of a folder whose name needs percent-encoding
+    let uri = CString::new(format!("file://{}", dir.display().to_string().replace(' ', "%20"))).unwrap();
+    let instantiate = |name: &std::ffi::CStr, guid: &str| unsafe {
+        let guid = CString::new(guid).unwrap();
+        fmi2Instantiate(name.as_ptr(), CO_SIMULATION, guid.as_ptr(), uri.as_ptr(), callbacks(), 0, 0)
+    };
+    let c = instantiate(c"variant", variant.guid());
+    assert!(!c.is_null(), "{:?}", lines("variant"));
+    let fmu = Fmu { c, name: "variant".into() };
+    assert_eq!(fmu.setup(0.0), OK);
+    assert_eq!(fmu.enter(), OK);
+    assert_eq!(fmu.reals(&["E"]), [1.1e11], "the variant's start value");
+    let c = instantiate(c"variant-base", guid());
+    assert!(!c.is_null(), "the base model's GUID still names the base model");
+    drop(Fmu { c, name: "variant-base".into() });
+
+    std::fs::write(dir.join(FILE), text.replace("1.1e11", "-1")).unwrap();
+    let c = instantiate(c"variant-broken", "{11111111-0000-0000-0000-000000000000}");
+    assert!(c.is_null());
+    assert_logged("variant-broken", &["fmi2Instantiate", FILE, "E = -1"]);
+    std::fs::write(dir.join(FILE), "{ not json").unwrap();
+    let c = instantiate(c"variant-garbled", "{11111111-0000-0000-0000-000000000000}");
+    assert!(c.is_null());
+    assert_logged("variant-garbled", &["fmi2Instantiate", FILE, "line 1"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 #[test]
 fn null_callbacks_pointer_is_refused() {
     let guid = guid_c();
