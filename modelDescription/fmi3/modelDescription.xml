@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TailBoom" instantiationToken="{4ac7f546-abfd-2146-9a99-7643836698fc}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli beam in vertical and lateral bending and in torsion (Batrakov et al. 2017, with taper, concentrated masses, a flexible root and a moving fuselage), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TailBoom" instantiationToken="{d52efc71-0f0d-60f7-7e79-e2c73b9fea5e}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli beam in vertical and lateral bending and in torsion (Batrakov et al. 2017, with taper, concentrated masses, a flexible root and a moving fuselage), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="TailBoom" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="TailBoom" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="2" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -278,6 +278,15 @@
       <Dimension start="10"/>
     </Float64>
     <Float64 name="time" valueReference="349" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Int32 name="initialState" valueReference="350" description="Where the run starts: 1 at rest (the paper&apos;s start), 2 static equilibrium of the loads at the start time (q = f/omega^2), 3 steady periodic response to the built-in rotor loads plus the static part of the rest (no start-up transient)" causality="parameter" variability="fixed" initial="exact" min="1" max="3" start="1"/>
+    <Boolean name="tailRotor.enabled" valueReference="351" description="Add the tail rotor&apos;s thrust at the tip (+y) and its torque -height*thrust about the boom axis, integrated in closed form (RotorLoad&apos;s F_tip_y and T_tip, built in)" causality="parameter" variability="tunable" initial="exact" start="false"/>
+    <Float64 name="tailRotor.thrust" valueReference="352" description="Mean tail-rotor thrust (+y): hover torque balance of the paper&apos;s class of helicopter" causality="parameter" variability="fixed" initial="exact" declaredType="N" start="2000"/>
+    <Float64 name="tailRotor.f" valueReference="353" description="Tail-rotor frequency (5.7 times the main rotor&apos;s)" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="34.3"/>
+    <Int32 name="tailRotor.N" valueReference="354" description="Number of tail-rotor blades (blade passage at N f)" causality="parameter" variability="fixed" initial="exact" min="1" max="16" start="2"/>
+    <Float64 name="tailRotor.a1" valueReference="355" description="Vibratory thrust at the blade-passage frequency, relative to the mean" causality="parameter" variability="fixed" initial="exact" start="0.1"/>
+    <Float64 name="tailRotor.a2" valueReference="356" description="Vibratory thrust at twice the blade-passage frequency, relative to the mean" causality="parameter" variability="fixed" initial="exact" start="0.03"/>
+    <Float64 name="tailRotor.phase" valueReference="357" description="Phase of the blade passage at t = 0" causality="parameter" variability="fixed" initial="exact" declaredType="rad" start="0"/>
+    <Float64 name="tailRotor.height" valueReference="358" description="Hub height above the boom axis: the thrust&apos;s arm about it" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="1.2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="47" dependencies="54"/>
@@ -319,15 +328,15 @@
     <ContinuousStateDerivative valueReference="319" dependencies="137 138 158 159 160 249 259"/>
     <ContinuousStateDerivative valueReference="329" dependencies="279"/>
     <ContinuousStateDerivative valueReference="339" dependencies="161 162 182 269 279"/>
-    <InitialUnknown valueReference="47" dependencies=""/>
-    <InitialUnknown valueReference="48" dependencies=""/>
-    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="51" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="52" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="53" dependencies=""/>
-    <InitialUnknown valueReference="54" dependencies=""/>
-    <InitialUnknown valueReference="64" dependencies=""/>
+    <InitialUnknown valueReference="47" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="48" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="51" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="52" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="53" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="54" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="64" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
     <InitialUnknown valueReference="84" dependencies="1 2 10 100"/>
     <InitialUnknown valueReference="85" dependencies="1 2 3 4 5 6 7 9 10 11 100"/>
     <InitialUnknown valueReference="86" dependencies="1 2 3 4 5 6 10 11 100"/>
@@ -335,44 +344,44 @@
     <InitialUnknown valueReference="88" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 100"/>
     <InitialUnknown valueReference="89" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 19 20 100"/>
     <InitialUnknown valueReference="90" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 100 101 102 103 104 105 106 107 108 109 110 111 112 113"/>
-    <InitialUnknown valueReference="120" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="121" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="122" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="123" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="124" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="125" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="126" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="127" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
+    <InitialUnknown valueReference="120" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="121" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="122" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="123" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="124" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="125" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="126" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="127" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
     <InitialUnknown valueReference="128" dependencies="0 1 2 3 4 5 6 7 9 10 11 100 101 104 107 110"/>
-    <InitialUnknown valueReference="183" dependencies=""/>
-    <InitialUnknown valueReference="184" dependencies=""/>
-    <InitialUnknown valueReference="185" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160"/>
-    <InitialUnknown valueReference="186" dependencies=""/>
-    <InitialUnknown valueReference="206" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160"/>
-    <InitialUnknown valueReference="207" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160"/>
-    <InitialUnknown valueReference="208" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160"/>
-    <InitialUnknown valueReference="209" dependencies=""/>
-    <InitialUnknown valueReference="210" dependencies=""/>
-    <InitialUnknown valueReference="211" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 102 105 108 111 129 130 131 132 133 134 136 161 162 182"/>
-    <InitialUnknown valueReference="212" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 102 105 108 111 129 130 131 132 133 134 136 161 162 182"/>
-    <InitialUnknown valueReference="213" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 135 137 138 158 159 160"/>
-    <InitialUnknown valueReference="214" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 135 137 138 158 159 160"/>
-    <InitialUnknown valueReference="215" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 135 137 138 158 159 160"/>
-    <InitialUnknown valueReference="216" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 135 137 138 158 159 160"/>
-    <InitialUnknown valueReference="217" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 135 137 138 158 159 160"/>
+    <InitialUnknown valueReference="183" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="184" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="185" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="186" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="206" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="207" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="208" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="209" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 102 105 108 111 129 130 131 132 133 134 136 161 162 182 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="210" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 102 105 108 111 129 130 131 132 133 134 136 161 162 182 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="211" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 102 105 108 111 129 130 131 132 133 134 136 161 162 182 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="212" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 102 105 108 111 129 130 131 132 133 134 136 161 162 182 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="213" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="214" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="215" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="216" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="217" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
     <InitialUnknown valueReference="218" dependencies="1 2 3 10 100 129"/>
     <InitialUnknown valueReference="219" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 100 101 102 103 104 105 106 107 108 109 110 111 112 135"/>
     <InitialUnknown valueReference="229" dependencies="0 1 2 3 4 5 6 7 9 10 11 100 102 105 108 111 129 130 131 132 133 134 136"/>
-    <InitialUnknown valueReference="239" dependencies=""/>
-    <InitialUnknown valueReference="249" dependencies=""/>
-    <InitialUnknown valueReference="259" dependencies=""/>
-    <InitialUnknown valueReference="269" dependencies=""/>
-    <InitialUnknown valueReference="279" dependencies=""/>
-    <InitialUnknown valueReference="289" dependencies=""/>
-    <InitialUnknown valueReference="299" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-    <InitialUnknown valueReference="309" dependencies=""/>
-    <InitialUnknown valueReference="319" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160"/>
-    <InitialUnknown valueReference="329" dependencies=""/>
-    <InitialUnknown valueReference="339" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 102 105 108 111 129 130 131 132 133 134 136 161 162 182"/>
+    <InitialUnknown valueReference="239" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="249" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="259" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="269" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 102 105 108 111 129 130 131 132 133 134 136 161 162 182 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="279" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 102 105 108 111 129 130 131 132 133 134 136 161 162 182 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="289" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="299" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 23 24 25 26 46 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 350"/>
+    <InitialUnknown valueReference="309" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="319" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 101 102 103 104 105 106 107 108 109 110 111 112 114 115 116 117 135 137 138 158 159 160 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="329" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 102 105 108 111 129 130 131 132 133 134 136 161 162 182 350 351 352 353 354 355 356 357 358"/>
+    <InitialUnknown valueReference="339" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 17 100 102 105 108 111 129 130 131 132 133 134 136 161 162 182 350 351 352 353 354 355 356 357 358"/>
   </ModelStructure>
 </fmiModelDescription>

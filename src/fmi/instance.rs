@@ -396,6 +396,11 @@ impl Instance {
                 Change::RootMotion => family.set_point_loads_and_root_motion(loads.total, loads.tip, loads.root_motion),
                 Change::Strip => family.set_loads(loads),
             }
+            if change != Change::None && !self.phase.is_running() {
+                // before step mode a static or periodic start follows the loads;
+                // its only refusal (a resonance) does not depend on them, and was made when built
+                let _ = sim.apply_start();
+            }
         }
     }
 
@@ -686,6 +691,7 @@ fn build(model: &Model, values: &[Option<Value>], start: f64, loads: &[Loads; 3]
     for plane in Plane::ALL {
         sim.family_mut(plane).set_loads(&loads[plane as usize]);
     }
+    sim.apply_start().map_err(param_refusal)?;
     Ok(sim)
 }
 

@@ -197,13 +197,21 @@ pub fn summary(boom: &Boom, start: f64) -> String {
         format!(
             "{} {} modes at [{}] Hz",
             if b.closed_form { "closed-form" } else { "numerical" },
-            name(p),
+            p.name(),
             f.join(", ")
         )
     };
+    let (c, how) = (&boom.config, ["at rest", "at the static equilibrium", "on the steady periodic response"]);
+    let rotors = match (c.rotor.enabled, c.tail_rotor.enabled) {
+        (true, true) => "the main and the tail rotor's loads built in",
+        (true, false) => "the main rotor's load built in",
+        (false, true) => "the tail rotor's load built in",
+        (false, false) => "no built-in load",
+    };
     format!(
-        "initialized at t = {start} s: D = {:.4} m, m_L = {:.3} kg/m, EI = {:.4e} N.m2, GJ = {:.4e} N.m2, \
-         m_total = {:.2} kg; {}; {}; {}",
+        "initialized at t = {start} s, {} with {rotors}: D = {:.4} m, m_L = {:.3} kg/m, EI = {:.4e} N.m2, \
+         GJ = {:.4e} N.m2, m_total = {:.2} kg; {}; {}; {}",
+        how[c.start as usize],
         sec.diameter,
         sec.mass_per_length,
         sec.rigidity,
@@ -240,7 +248,7 @@ pub fn placement_warnings(boom: &Boom) -> Vec<String> {
             format!(
                 "frequency placement: {} mode {} at {:.3} Hz is within {margin:.0} % of the {}/rev rotor order \
                  ({:.3} Hz): margin {:+.1} %",
-                name(n.plane),
+                n.plane.name(),
                 n.mode,
                 n.frequency,
                 n.order,
@@ -249,12 +257,4 @@ pub fn placement_warnings(boom: &Boom) -> Vec<String> {
             )
         })
         .collect()
-}
-
-fn name(plane: Plane) -> &'static str {
-    match plane {
-        Plane::Vertical => "vertical bending",
-        Plane::Lateral => "lateral bending",
-        Plane::Torsion => "torsion",
-    }
 }

@@ -4,7 +4,8 @@
 
 use crate::error::ParamError;
 pub use crate::physics::basis::MAX_MODES;
-use crate::physics::basis::{Basis, Request};
+use crate::physics::basis::{Basis, Mode, Request};
+use crate::physics::family::{DriveShape, RotorDrive};
 use crate::physics::load::{Harmonic, LoadShape, RotorLoad, TailRotor};
 use crate::physics::modes::Roots;
 use crate::physics::section::{BoomGeometry, Section};
@@ -29,8 +30,40 @@ pub struct BoomConfig {
     pub zeta: f64,
     pub load_shape: LoadShape,
     pub rotor: RotorLoad,
-    /// The tail rotor's load (the RotorLoad model's outputs).
+    /// The tail rotor's load: built in when enabled, and RotorLoad's outputs.
     pub tail_rotor: TailRotor,
+    /// Where a run starts.
+    pub start: Start,
+}
+
+/// Where a run starts (the FMU's `initialState`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Start {
+    /// At rest and undeflected: the paper's start (its beats come from it), and the default.
+    #[default]
+    Rest,
+    /// At the static equilibrium of the loads at the start time, q = f/ω² and q̇ = 0: the held
+    /// inputs, the built-in loads' constant parts and the root's accelerations.
+    Static,
+    /// On the steady periodic response to the built-in rotor loads, plus the static deflection
+    /// under the rest: a damped run then has no start-up transient at all.
+    Periodic,
+}
+
+impl Start {
+    /// The FMU's `initialState` code: 1 at rest, 2 static equilibrium, 3 steady periodic.
+    pub fn from_code(code: i32) -> Result<Start, ParamError> {
+        match code {
+            1 => Ok(Start::Rest),
+            2 => Ok(Start::Static),
+            3 => Ok(Start::Periodic),
+            _ => Err(ParamError::new(
+                "initialState",
+                code.into(),
+                "must be 1 (at rest), 2 (static equilibrium) or 3 (steady periodic)",
+            )),
+        }
+    }
 }
 
 impl Default for BoomConfig {
@@ -46,6 +79,7 @@ impl Default for BoomConfig {
             load_shape: LoadShape::HalfSine,
             rotor: RotorLoad::default(),
             tail_rotor: TailRotor::default(),
+            start: Start::Rest,
         }
     }
 }
@@ -104,6 +138,37 @@ impl Boom {
             .collect();
         let section = c.structure.layout(&c.geometry, Plane::Vertical)?.reference;
         Ok(Boom { config, section, vertical, lateral, torsion, harmonics, rotor })
+    }
+
+    /// The built-in load on a family: the main rotor's on the vertical one,
+    /// the tail rotor's thrust on the lateral one and its torque on torsion
+    /// (no harmonics where a rotor is off).
+    pub fn drive(&self, plane: Plane) -> RotorDrive {
+        let (rotor, tail) = (&self.config.rotor, &self.config.tail_rotor);
+        match plane {
+            Plane::Vertical => RotorDrive {
+                phase: rotor.phase,
+                rate: f64::from(rotor.blades) * rotor.angular_speed(),
+                scale: rotor.force_scale(),
+                shape: DriveShape::HalfSine,
+                harmonics: self.harmonics.clone(),
+                amplitudes: self.rotor.clone(),
+            },
+            Plane::Lateral | Plane::Torsion => {
+                // (0, 0, h) × (0, T, 0) = −h T about +x
+                let scale = if plane == Plane::Lateral { tail.thrust } else { -tail.height * tail.thrust };
+                let harmonics = tail.harmonics();
+                let per_mode = |m: &Mode| harmonics.iter().map(|h| scale * m.per_tip * h.amplitude).collect();
+                RotorDrive {
+                    phase: tail.phase,
+                    rate: tail.blade_rate(),
+                    scale,
+                    shape: DriveShape::Tip,
+                    amplitudes: self.basis(plane).modes.iter().map(per_mode).collect(),
+                    harmonics,
+                }
+            }
+        }
     }
 
     /// A family's basis.

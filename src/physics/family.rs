@@ -6,7 +6,7 @@
 
 use crate::error::ParamError;
 use crate::physics::basis::{Basis, Mode, MAX_MODES};
-use crate::physics::load::{Harmonic, Loads, RotorLoad, STRIPS};
+use crate::physics::load::{Harmonic, Loads, STRIPS};
 use crate::physics::oscillator::StepCoefficients;
 use crate::physics::structure::GAUGES;
 use num_complex::Complex64;
@@ -25,10 +25,29 @@ pub struct FamilyState {
     pub rates: Loads,
 }
 
-/// The built-in rotor load on a family (the vertical one).
+/// Where a built-in load acts on its family.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum DriveShape {
+    /// Spread as ½π sin(πx/L)/L, its resultant at mid-boom: the main rotor's load.
+    #[default]
+    HalfSine,
+    /// At the tip: the tail rotor's thrust (lateral), or its torque (torsion).
+    Tip,
+}
+
+/// A built-in periodic load on a family: the main rotor's on the vertical
+/// one, the tail rotor's thrust and torque on the lateral one and on
+/// torsion. Its time factor is Σ_m G_m cos(mθ), θ = phase + rate·t, each
+/// harmonic integrated in closed form.
 #[derive(Clone, Debug, Default)]
 pub struct RotorDrive {
-    pub load: RotorLoad,
+    pub phase: f64,
+    /// θ̇ [rad/s].
+    pub rate: f64,
+    /// The resultant [N; N·m in torsion] per unit of the time factor.
+    pub scale: f64,
+    pub shape: DriveShape,
+    /// G_m and the angular frequency m θ̇ of each harmonic m = 0…M (empty: no drive).
     pub harmonics: Vec<Harmonic>,
     /// Modal force amplitude of each harmonic, per mode.
     pub amplitudes: Vec<Vec<f64>>,
@@ -158,6 +177,11 @@ impl Family {
         &self.state
     }
 
+    /// Its built-in load.
+    pub fn drive(&self) -> &RotorDrive {
+        &self.rotor
+    }
+
     /// At rest, unloaded and undriven: its step costs nothing.
     pub fn is_idle(&self) -> bool {
         self.idle
@@ -195,6 +219,40 @@ impl Family {
         }
         self.update_idle();
         self.stale.set(true);
+    }
+
+    /// Starts at the static equilibrium of the loads now, q = f/ω², q̇ = 0
+    /// (the held loads, the root's motion and the drive's constant part);
+    /// `periodic` adds the steady periodic response to each harmonic of the
+    /// drive, the particular solution at its phase now. Err((mode, harmonic))
+    /// names an undamped mode at a harmonic's frequency (to 1e-9), where no
+    /// periodic response exists.
+    pub fn start_steady(&mut self, periodic: bool) -> Result<(), (usize, usize)> {
+        let n = self.basis.modes.len();
+        let (mut q, mut q_dot) = (vec![0.0; n], vec![0.0; n]);
+        for (k, mode) in self.basis.modes.iter().enumerate() {
+            let osc = mode.oscillator;
+            let w2 = osc.omega * osc.omega;
+            q[k] = (self.force.modal[k] + self.rotor_mean[k]) / w2;
+            if !periodic || self.phasors.is_empty() {
+                continue;
+            }
+            let harmonics = self.rotor.harmonics.iter().zip(&self.rotor.amplitudes[k]).zip(&self.phasors);
+            for (j, ((h, amplitude), z)) in harmonics.enumerate().skip(1) {
+                // x'' + 2ζω x' + ω² x = Re(a z e^{iνt}): x = Re(a z e^{iνt} / (ω² − ν² + 2iζων))
+                let nu = h.frequency;
+                let receptance = Complex64::new(w2 - nu * nu, 2.0 * osc.zeta * osc.omega * nu);
+                // undamped within rounding of ν = ω: a response 10⁹ times the static one, or none
+                if osc.zeta == 0.0 && (w2 - nu * nu).abs() <= 1e-9 * w2 {
+                    return Err((k, j));
+                }
+                let x = amplitude * z / receptance;
+                q[k] += x.re;
+                q_dot[k] += (Complex64::new(0.0, nu) * x).re;
+            }
+        }
+        self.set_initial_modes(&q, &q_dot);
+        Ok(())
     }
 
     /// Sets the modal coordinates and rates of the modes kept (the leading
@@ -285,16 +343,22 @@ impl Family {
     #[inline(never)]
     fn refresh(&self, now: &mut Now) {
         let length = self.basis.length;
-        let rotor = self.rotor.load.force_scale()
+        let rotor = self.rotor.scale
             * self.rotor.harmonics.iter().zip(&self.phasors).map(|(h, z)| h.amplitude * z.re).sum::<f64>();
         now.rotor = rotor;
         let loads = &self.state.loads;
         let (strip_force, strip_moment) = self.strip_resultant;
-        // The rotor load is the half-sine shape: its resultant acts at mid-boom.
-        now.applied = (
-            strip_force + loads.total + loads.tip + rotor,
-            strip_moment + 0.5 * length * (loads.total + rotor) + length * loads.tip,
-        );
+        now.applied = match self.rotor.shape {
+            // the half-sine's resultant acts at mid-boom, as the total force's does
+            DriveShape::HalfSine => (
+                strip_force + loads.total + loads.tip + rotor,
+                strip_moment + 0.5 * length * (loads.total + rotor) + length * loads.tip,
+            ),
+            DriveShape::Tip => (
+                strip_force + loads.total + (loads.tip + rotor),
+                strip_moment + 0.5 * length * loads.total + length * (loads.tip + rotor),
+            ),
+        };
         let motion = self.state.q.iter().zip(&self.state.q_dot).zip(&self.force.modal);
         for ((a, m), ((x, v), f)) in now.accel.iter_mut().zip(&self.basis.modes).zip(motion) {
             let osc = m.oscillator;
@@ -319,8 +383,7 @@ impl Family {
     #[inline(never)]
     fn turn_phasors(&mut self, time: f64) {
         let count = self.rotor.harmonics.len();
-        let rotor = &self.rotor.load;
-        let angle = rotor.phase + f64::from(rotor.blades) * rotor.angular_speed() * time;
+        let angle = self.rotor.phase + self.rotor.rate * time;
         let base = Complex64::from_polar(1.0, angle);
         self.phasors.clear();
         let mut z = Complex64::new(1.0, 0.0);
@@ -494,7 +557,10 @@ impl Family {
         let now = self.now();
         let g = &self.basis.gauges[k];
         let loads = &self.state.loads;
-        let applied = g.per_total * loads.total + g.per_tip * loads.tip + g.per_rotor * now.rotor;
+        let applied = match self.rotor.shape {
+            DriveShape::HalfSine => g.per_total * loads.total + g.per_tip * loads.tip + g.per_rotor * now.rotor,
+            DriveShape::Tip => g.per_total * loads.total + g.per_tip * (loads.tip + now.rotor),
+        };
         self.gauge_balance(k, applied + self.strip_gauge_moment(k), loads, &now.accel)
     }
 

@@ -215,6 +215,8 @@ fn binomial(n: usize, k: usize) -> f64 {
 /// T(t) = T0 [1 + a1 cos θ + a2 cos 2θ], θ = φ + N_t Ω_t t.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TailRotor {
+    /// Whether TailBoom applies it itself, integrated in closed form (RotorLoad always makes it).
+    pub enabled: bool,
     /// Mean thrust T0 [N].
     pub thrust: f64,
     /// Tail-rotor frequency [Hz].
@@ -236,7 +238,15 @@ impl Default for TailRotor {
     /// blade passage 68.7 Hz); 10 % and 3 % vibratory thrust at 1 and 2
     /// times blade passage; hub 1.2 m above the boom axis, on the fin.
     fn default() -> Self {
-        TailRotor { thrust: 2000.0, frequency: 34.3, blades: 2, harmonics: [0.10, 0.03], phase: 0.0, height: 1.2 }
+        TailRotor {
+            enabled: false,
+            thrust: 2000.0,
+            frequency: 34.3,
+            blades: 2,
+            harmonics: [0.10, 0.03],
+            phase: 0.0,
+            height: 1.2,
+        }
     }
 }
 
@@ -251,6 +261,26 @@ impl TailRotor {
             ("tailRotor.height", self.height),
         ];
         check_rotor(&finite, ("tailRotor.f", self.frequency), ("tailRotor.N", self.blades))
+    }
+
+    /// The blade-passage rate N_t Ω_t [rad/s]: θ = φ + N_t Ω_t t.
+    pub fn blade_rate(&self) -> f64 {
+        f64::from(self.blades) * 2.0 * PI * self.frequency
+    }
+
+    /// The thrust's time factor T/T0 = Σ_m G_m cos(mθ), m = 0, 1, 2 (empty when not enabled).
+    pub fn harmonics(&self) -> Vec<Harmonic> {
+        if !self.enabled {
+            return Vec::new();
+        }
+        let amplitudes = [1.0, self.harmonics[0], self.harmonics[1]];
+        let harmonic = |(m, amplitude): (usize, f64)| Harmonic {
+            order: m as u32,
+            frequency: m as f64 * self.blade_rate(),
+            phase: m as f64 * self.phase,
+            amplitude,
+        };
+        amplitudes.into_iter().enumerate().map(harmonic).collect()
     }
 
     /// Thrust on the tip at time t, along +y [N].

@@ -2,8 +2,8 @@
 //! vertical bending, lateral bending, torsion — which step together.
 
 use crate::error::ParamError;
-use crate::physics::boom::{Boom, BoomConfig, MAX_MODES};
-pub use crate::physics::family::{Family, FamilyState, RootLoads, RotorDrive};
+use crate::physics::boom::{Boom, BoomConfig, Start, MAX_MODES};
+pub use crate::physics::family::{DriveShape, Family, FamilyState, RootLoads, RotorDrive};
 use crate::physics::load::Loads;
 use crate::physics::structure::Plane;
 use serde::{Deserialize, Serialize};
@@ -38,16 +38,7 @@ impl Simulation {
     /// A boom at rest at t = 0 with no external load.
     pub fn new(config: BoomConfig) -> Result<Simulation, ParamError> {
         let boom = Boom::new(config)?;
-        let rotor = RotorDrive {
-            load: boom.config.rotor.clone(),
-            harmonics: boom.harmonics.clone(),
-            amplitudes: boom.rotor.clone(),
-        };
-        let families = [
-            Family::new(boom.vertical.clone(), rotor, 0.0),
-            Family::new(boom.lateral.clone(), RotorDrive::default(), 0.0),
-            Family::new(boom.torsion.clone(), RotorDrive::default(), 0.0),
-        ];
+        let families = Plane::ALL.map(|plane| Family::new(boom.basis(plane).clone(), boom.drive(plane), 0.0));
         Ok(Simulation { boom, time: 0.0, time_carry: 0.0, families })
     }
 
@@ -103,13 +94,42 @@ impl Simulation {
         Ok(())
     }
 
+    /// Puts every family where `config.start` says a run starts, under the
+    /// loads it holds now, at the time now (at rest: nothing to do). Refused
+    /// for a periodic start at an exact undamped resonance, naming the mode
+    /// and the harmonic.
+    pub fn apply_start(&mut self) -> Result<(), ParamError> {
+        let periodic = match self.boom.config.start {
+            Start::Rest => return Ok(()),
+            Start::Static => false,
+            Start::Periodic => true,
+        };
+        for plane in Plane::ALL {
+            if let Err((mode, harmonic)) = self.family_mut(plane).start_steady(periodic) {
+                let (frequency, h) =
+                    (self.boom.basis(plane).frequencies()[mode], &self.family(plane).drive().harmonics[harmonic]);
+                let rotor = if plane == Plane::Vertical { "main rotor's" } else { "tail rotor's" };
+                let why = format!(
+                    "no steady periodic response exists: {} mode {} ({frequency:.3} Hz) is undamped and exactly at harmonic {} \
+                     of the {rotor} blade passage ({:.3} Hz); set zeta > 0, or start at rest (1) or static (2)",
+                    plane.name(),
+                    mode + 1,
+                    h.order,
+                    h.frequency / (2.0 * std::f64::consts::PI),
+                );
+                return Err(ParamError::new("initialState", 3.0, why));
+            }
+        }
+        Ok(())
+    }
+
     /// Moves the clock to `time` (e.g. the master's communication point),
     /// the state unchanged.
     pub fn set_time(&mut self, time: f64) {
         if time != self.time {
             self.time = time;
             self.time_carry = 0.0;
-            self.families[0].update_phasors(time);
+            self.families.iter_mut().for_each(|f| f.update_phasors(time));
         }
     }
 
@@ -193,7 +213,7 @@ impl Simulation {
         let time = self.time + increment;
         self.time_carry = (time - self.time) - increment;
         self.time = time;
-        self.families[0].update_phasors(time);
+        self.families.iter_mut().for_each(|f| f.update_phasors(time));
         finite
     }
 }

@@ -53,6 +53,15 @@ pub enum Plane {
 impl Plane {
     pub const ALL: [Plane; 3] = [Plane::Vertical, Plane::Lateral, Plane::Torsion];
 
+    /// What its modes are called: "vertical bending", "lateral bending", "torsion".
+    pub fn name(self) -> &'static str {
+        match self {
+            Plane::Vertical => "vertical bending",
+            Plane::Lateral => "lateral bending",
+            Plane::Torsion => "torsion",
+        }
+    }
+
     pub fn operator(self) -> Operator {
         match self {
             Plane::Vertical | Plane::Lateral => Operator::Bending,

@@ -1,6 +1,6 @@
 """The one way the tests start an fmpy instance of a packed FMU: FMI 2.0 or
 3.0, Co-Simulation or Model Exchange, with parameters set in initialization
-mode (Booleans by their Python type, every other value as a Real/Float64)."""
+mode, each by its declared type."""
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Model, FMU2Slave
 from fmpy.fmi3 import FMU3Model, FMU3Slave
@@ -28,9 +28,12 @@ def start(path, name, params=None, *, model="TailBoom", interface="cs", log=None
         inst.instantiate(loggingOn=log is not None, callbacks=log)
         inst.setupExperiment(startTime=0.0)
         inst.enterInitializationMode()
-    set_real = inst.setFloat64 if version == 3 else inst.setReal
+    types = {v.name: v.type for v in md.modelVariables}
+    setters = {"Boolean": inst.setBoolean, "Real": inst.setReal if version == 2 else None,
+               "Float64": inst.setFloat64 if version == 3 else None,
+               "Integer": inst.setInteger if version == 2 else None, "Int32": inst.setInt32 if version == 3 else None}
     for key, value in (params or {}).items():
-        (inst.setBoolean if isinstance(value, bool) else set_real)([vr[key]], [value])
+        setters[types[key]]([vr[key]], [value])
     status = inst.exitInitializationMode()
     if interface == "me":
         if version == 3:
@@ -39,3 +42,27 @@ def start(path, name, params=None, *, model="TailBoom", interface="cs", log=None
             inst.newDiscreteStates()
         inst.enterContinuousTimeMode()
     return inst, vr, md, status
+
+
+def recorder():
+    """FMI 2.0 callbacks for `start(..., log=)` that keep every message the
+    FMU logs: returns (callbacks, lines), lines a list of (status, category,
+    message) that fills as the FMU logs."""
+    from ctypes import byref
+    from fmpy import calloc, free
+    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
+                           fmi2CallbackLoggerTYPE)
+    from fmpy.logging import addLoggerProxy
+
+    lines = []
+
+    def logger(env, instance, status, category, message):
+        lines.append((status, category.decode(), message.decode()))
+
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(callbacks))  # formats the "%s" message natively (ctypes cannot read varargs)
+    callbacks._keep = logger  # the Python function must outlive the instance
+    return callbacks, lines

@@ -5,7 +5,7 @@ two masters agreeing."""
 import numpy as np
 from fmpy import read_model_description, simulate_fmu
 
-from instances import start
+from instances import recorder, start
 
 REAL = {"taper": True, "mass[1].m": 30.0, "mass[1].J": 3.0, "mass[2].m": 10.0, "mass[2].x": 2.6,
         "mass[2].J": 0.2, "root.compliance": 1e-7}
@@ -44,22 +44,7 @@ def test_a_ramped_root_acceleration_is_exact_with_input_derivatives(fmu):
 
 
 def test_a_mode_near_a_rotor_order_is_a_warning_and_initialisation_succeeds(fmu):
-    from ctypes import byref
-    from fmpy import calloc, free
-    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, \
-        fmi2CallbackFreeMemoryTYPE
-    from fmpy.logging import addLoggerProxy
-
-    lines = []
-
-    def logger(env, instance, status, category, message):
-        lines.append((status, category.decode(), message.decode()))
-
-    cb = fmi2CallbackFunctions()
-    cb.logger = fmi2CallbackLoggerTYPE(logger)
-    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    addLoggerProxy(byref(cb))  # formats the "%s" message natively (ctypes cannot read varargs)
+    cb, lines = recorder()
     # The paper's boom: f2 = 50.46 Hz lies 4.7 % above 8/rev (48.18 Hz).
     inst, vr, _, status = start(fmu, "placement", log=cb)
     assert status == 0, "a placement warning leaves the status OK"

@@ -9,7 +9,17 @@ impl Depends {
         const SECTION: &[&str] = &["delta", "delta_s", "L_s", "N_s", "paperSection"];
         const MASS: &[&str] = &["rho_b", "m_c"];
         const ROTOR: &[&str] = &["rotor.f", "rotor.N"];
-        const BEAM: &[&str] = &["L", "E", "paperRoots", "nModes", "loadShape"];
+        const BEAM: &[&str] = &["L", "E", "paperRoots", "nModes", "loadShape", "initialState"];
+        const TAIL_ROTOR: &[&str] = &[
+            "tailRotor.enabled",
+            "tailRotor.thrust",
+            "tailRotor.f",
+            "tailRotor.N",
+            "tailRotor.a1",
+            "tailRotor.a2",
+            "tailRotor.phase",
+            "tailRotor.height",
+        ];
         const ROTOR_LOAD: &[&str] =
             &["q_inf", "S_F", "rotor.enabled", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3", "rotor.phase"];
         const GAUGE_STATIONS: &[&str] = &["gauge[1].x", "gauge[2].x", "gauge[3].x", "gauge[4].x"];
@@ -30,6 +40,9 @@ impl Depends {
                 if planes.contains(&Plane::Vertical) {
                     g.extend([ROTOR, ROTOR_LOAD]);
                 }
+                if planes.iter().any(|&p| p != Plane::Vertical) {
+                    g.push(TAIL_ROTOR);
+                }
                 if planes.iter().any(|&p| p != Plane::Torsion) {
                     g.push(GAUGE_STATIONS);
                 }
@@ -39,15 +52,7 @@ impl Depends {
                 &["L", "q_inf", "S_F", "rotor.f", "rotor.N", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3"],
                 &["rotor.phase"],
             ],
-            Depends::TailRotor => vec![&[
-                "tailRotor.thrust",
-                "tailRotor.f",
-                "tailRotor.N",
-                "tailRotor.a1",
-                "tailRotor.a2",
-                "tailRotor.phase",
-                "tailRotor.height",
-            ]],
+            Depends::TailRotor => vec![&TAIL_ROTOR[1..]],
         };
         let mut names: Vec<&str> = groups.iter().flat_map(|g| g.iter().copied()).collect();
         names.sort_unstable();

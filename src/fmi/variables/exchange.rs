@@ -9,7 +9,10 @@ pub(super) fn model_exchange(b: &mut Builder) {
     for i in MAX_MODES..6 * MAX_MODES {
         let unit = state_unit(i);
         let doc = format!("Continuous state (Model Exchange): {}", state_meaning(i));
-        b.push(name(i), Kind::Real, Role::State(i), doc).unit = Some(unit);
+        let v = b.push(name(i), Kind::Real, Role::State(i), doc);
+        v.unit = Some(unit);
+        // a static or periodic start puts the modes where the loads hold them
+        v.depends = Depends::Loads(single(Plane::ALL[i / (2 * MAX_MODES)]));
     }
     for i in 0..6 * MAX_MODES {
         let state_name = name(i);
@@ -19,8 +22,7 @@ pub(super) fn model_exchange(b: &mut Builder) {
         let v = b.push(format!("der({})", name(i)), Kind::Real, Role::Derivative(i), doc);
         v.unit = Some(derivative_unit(i));
         v.derivative_of = state;
-        // q̇ starts at rest; q̈ feels the loads from the start.
-        v.depends = if velocity(i) { Depends::Loads(single(plane)) } else { Depends::Nothing };
+        v.depends = Depends::Loads(single(plane));
     }
 }
 

@@ -387,7 +387,13 @@ impl Builder {
         out: Output,
         doc: impl Into<String>,
     ) {
-        let planes = out.feedthrough();
+        // At the start, an output depends on what its family starts from
+        // (a static or periodic start: the loads and parameters), and then
+        // also on the inputs it feeds through from.
+        let planes = match out.feedthrough() {
+            [] => out.states().first().map_or(&[][..], |&i| single(Plane::ALL[i / (2 * MAX_MODES)])),
+            planes => planes,
+        };
         let depends = if planes.is_empty() { Depends::Nothing } else { Depends::Loads(planes) };
         let v = self.push(name, Kind::Real, Role::Output(out), doc);
         v.unit = Some(unit);
@@ -449,10 +455,11 @@ pub(super) fn tail_boom() -> Vec<Variable> {
     three_axes(&mut b);
     model_exchange(&mut b);
     time(&mut b);
+    flight(&mut b);
     b.0
 }
 
-/// The independent variable, last so that no other value reference moves.
+/// The independent variable, after the rows of the releases before it.
 fn time(b: &mut Builder) {
     b.push("time", Kind::Real, Role::Time, "Simulation time").unit = Some("s");
 }
@@ -473,6 +480,7 @@ fn input(
 pub mod arrays;
 mod depends;
 mod exchange;
+mod flight;
 mod paper;
 mod real_boom;
 mod rotor;
@@ -480,6 +488,7 @@ mod three_axes;
 
 use exchange::{model_exchange, single};
 pub use exchange::{state_name, velocity};
+use flight::flight;
 use paper::{calculated, enable_rotor, geometry_parameters, inputs, model_parameters, outputs, rotor_parameters};
 use real_boom::real_boom;
 pub(super) use rotor::rotor_load;

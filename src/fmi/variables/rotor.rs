@@ -24,13 +24,14 @@ pub(in crate::fmi) fn rotor_load() -> Vec<Variable> {
         v.unit = Some("N/m");
         v.depends = Depends::RotorLoad;
     }
-    tail_rotor(&mut b);
+    tail_rotor_parameters(&mut b);
+    tail_rotor_outputs(&mut b);
     time(&mut b);
     b.0
 }
 
-/// RotorLoad's tail rotor: its parameters and its thrust and torque on the tip.
-pub(super) fn tail_rotor(b: &mut Builder) {
+/// The tail rotor's parameters, in RotorLoad and in TailBoom.
+pub(super) fn tail_rotor_parameters(b: &mut Builder) {
     b.real_parameter(
         "tailRotor.thrust",
         Some("N"),
@@ -80,6 +81,10 @@ pub(super) fn tail_rotor(b: &mut Builder) {
         |c, v| Ok(c.tail_rotor.height = real(v)),
         "Hub height above the boom axis: the thrust's arm about it",
     );
+}
+
+/// RotorLoad's tail-rotor outputs: the thrust and its torque on the tip.
+fn tail_rotor_outputs(b: &mut Builder) {
     let v = b.push(
         "F_tip_y",
         Kind::Real,
