@@ -4,7 +4,6 @@
 use anyhow::{bail, Context, Result};
 use std::path::Path;
 use tailboom::fmi::variables::{by_name, Role};
-use tailboom::TailRotor;
 
 /// The FMU inputs a history may drive: any of TailBoom's inputs, in any plane.
 fn is_load_input(name: &str) -> bool {
@@ -59,31 +58,6 @@ impl LoadHistory {
             bail!("{}: no data rows", path.display());
         }
         let columns = load_cols.iter().map(|&j| header[j].clone()).collect();
-        Ok(LoadHistory { columns, time, rows })
-    }
-
-    /// The tail rotor's thrust and hub torque (`F_tip_y`, `T_tip`), sampled
-    /// every `dt` over [0, `until`], with the columns of `with` (if any)
-    /// sampled alongside.
-    pub fn tail_rotor(rotor: &TailRotor, until: f64, dt: f64, with: Option<&LoadHistory>) -> Result<LoadHistory> {
-        let mut columns: Vec<String> = with.map(|h| h.columns.clone()).unwrap_or_default();
-        if columns.iter().any(|c| c == "F_tip_y" || c == "T_tip") {
-            bail!("--tail-rotor drives F_tip_y and T_tip: the load history must not have them too");
-        }
-        columns.extend(["F_tip_y".to_string(), "T_tip".to_string()]);
-        let n = (until / dt).ceil() as usize + 1;
-        let time: Vec<f64> = (0..=n).map(|k| k as f64 * dt).collect();
-        let rows = time
-            .iter()
-            .map(|&t| {
-                let mut row = vec![0.0; columns.len() - 2];
-                if let Some(h) = with {
-                    h.sample(t, &mut row);
-                }
-                row.extend([rotor.thrust_at(t), rotor.torque_at(t)]);
-                row
-            })
-            .collect();
         Ok(LoadHistory { columns, time, rows })
     }
 

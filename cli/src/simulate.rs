@@ -9,13 +9,20 @@ use crate::plot::{self, Line, Panel, PALETTE};
 use crate::progress::Progress;
 use crate::{beam, BeamArgs, OutArgs};
 use anyhow::{Context, Result};
-use clap::Args;
+use clap::{Args, ValueEnum};
 use std::path::{Path, PathBuf};
-use tailboom::{BoomConfig, RotorLoad, TailRotor};
-
-/// The lateral and torsion outputs every simulate run records and plots.
-const THREE_AXES: [&str; 4] = ["tip.v", "tip.phi", "root.strain_lat", "root.strain_max"];
+use tailboom::{BoomConfig, RotorLoad};
 use tailboom_analysis as analysis;
+
+/// The lateral and torsion outputs every simulate run records and writes,
+/// with their simulate.csv column and its scale from SI.
+const THREE_AXES: [(&str, &str, f64); 5] = [
+    ("tip.v", "tip_v_mm", 1e3),
+    ("tip.phi", "tip_phi_mrad", 1e3),
+    ("root.strain_lat", "root_strain_lat_ue", 1e6),
+    ("root.strain_max", "root_strain_max_ue", 1e6),
+    ("root.tau", "root_tau_MPa", 1e-6),
+];
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
@@ -30,11 +37,12 @@ pub struct SimulateArgs {
     /// Keep the built-in rotor load on together with --load
     #[arg(long)]
     pub rotor: bool,
-    /// Also drive the tip with the default tail rotor's thrust (F_tip_y, 2 kN mean plus
-    /// blade-passage harmonics at 68.6 Hz) and its torque at the 1.2 m hub height (T_tip)
+    /// Also load the tip with the FMU's built-in tail rotor (tailRotor.enabled): its thrust, 2 kN mean
+    /// plus blade-passage harmonics at 68.6 Hz, and its torque at the 1.2 m hub height (tailRotor.* to change them)
     #[arg(long)]
     pub tail_rotor: bool,
-    /// Also count the rainflow cycles of --fatigue-output: damage per flight hour, life, fatigue_cycles.csv and plots
+    /// Also count the rainflow cycles of --fatigue-output (default: the governing strain): damage per
+    /// flight hour, life, fatigue_cycles.csv and plots
     #[arg(long)]
     pub fatigue: bool,
     #[command(flatten)]
@@ -67,11 +75,26 @@ pub struct RunArgs {
     /// Communication step [s] (default: 1° of rotor azimuth, 1/(360·rotor.f))
     #[arg(long)]
     pub step: Option<f64>,
+    /// Where the run starts (initialState): at rest (the paper's start), in static equilibrium of the
+    /// loads at t = 0, or on the steady periodic response to the built-in rotor loads (no start-up transient)
+    #[arg(long, value_enum, default_value_t = Start::Rest)]
+    pub start: Start,
     /// TailBoom.fmu to drive [default: target/fmu/TailBoom.fmu, packed with fmu-build if missing]
     #[arg(long)]
     pub fmu: Option<PathBuf>,
     #[command(flatten)]
     pub params: ParamArgs,
+}
+
+/// The FMU's `initialState`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Start {
+    /// initialState = 1
+    Rest,
+    /// initialState = 2
+    Static,
+    /// initialState = 3
+    Periodic,
 }
 
 impl RunArgs {
@@ -81,7 +104,14 @@ impl RunArgs {
             None if self.rotor_f > 0.0 => 1.0 / (360.0 * self.rotor_f),
             None => anyhow::bail!("--rotor-f 0 has no azimuth step: give --step"),
         };
-        let params = self.params.resolve()?;
+        // Before --set and --params, so they still win; at rest the FMU's default is left alone.
+        let start = match self.start {
+            Start::Rest => None,
+            Start::Static => Some("2"),
+            Start::Periodic => Some("3"),
+        };
+        let params = start.map(|v| ("initialState".to_string(), v.to_string())).into_iter();
+        let params: crate::params::Params = params.chain(self.params.resolve()?).collect();
         Ok(Setup {
             gamma: beam.gamma()?,
             // The paper's rounded roots belong to its bare boom; a real one has numerical modes.
@@ -117,19 +147,21 @@ pub fn generalises(name: &str, value: &str) -> bool {
 }
 
 pub fn run(args: &SimulateArgs) -> Result<()> {
-    let history = args.load.as_deref().map(LoadHistory::read).transpose()?;
-    let mut setup = args.run.setup(&args.beam, history.is_none() || args.rotor)?;
-    let loads = if args.tail_rotor {
-        let until = args.run.duration + setup.step;
-        Some(LoadHistory::tail_rotor(&TailRotor::default(), until, setup.step / 8.0, history.as_ref())?)
-    } else {
-        history
-    };
-    setup.record.extend(THREE_AXES.iter().map(|s| s.to_string()));
+    let loads = args.load.as_deref().map(LoadHistory::read).transpose()?;
+    let mut setup = args.run.setup(&args.beam, loads.is_none() || args.rotor)?;
+    if args.tail_rotor {
+        // The FMU's own tail rotor, integrated exactly; before --set, which may still turn it off.
+        setup.params.insert(0, ("tailRotor.enabled".into(), "true".into()));
+    }
+    setup.record.extend(THREE_AXES.iter().map(|a| a.0.to_string()));
+    args.metrics.check(setup.duration)?;
     let fmu = args.run.open_fmu()?;
     let curve = args.metrics.sn.curve()?;
     let progress = &mut Progress::new("simulate");
     let (trace, metrics) = metrics::run_case(&fmu, &setup, loads.as_ref(), &args.metrics, &curve, progress)?;
+    // Every number printed comes from t ≥ --settle, as metrics.csv's do.
+    let window = metrics::settled(&trace, args.metrics.settle)?;
+    let measured = window.as_ref().unwrap_or(&trace);
 
     std::fs::create_dir_all(&args.out.out).with_context(|| format!("creating {}", args.out.out.display()))?;
     let csv_path = args.out.out.join("simulate.csv");
@@ -151,12 +183,16 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     );
     let png_path = args.out.out.join("simulate.png");
     plot_trace(&trace, &title, &png_path)?;
-    summary(&trace, &title);
+    summary(measured, &title, args.metrics.settle)?;
     println!("wrote {}\nwrote {}\nwrote {}", csv_path.display(), png_path.display(), metrics_path.display());
     if args.fatigue {
-        let output = &args.metrics.fatigue_output;
-        let series = trace.series(output).context("the fatigue output was not recorded")?;
-        crate::fatigue::report(series, Some(trace.duration()), &curve, &args.out.out, output)?;
+        let output = metrics::fatigue_output(measured, &args.metrics)?;
+        let series = measured.series(&output).context("the fatigue output was not recorded")?;
+        match &args.metrics.fatigue_output {
+            Some(_) => println!("fatigue output: {output} (--fatigue-output)"),
+            None => println!("fatigue output: {output}, the governing strain (--fatigue-output to count another)"),
+        }
+        crate::fatigue::report(series, Some(measured.duration()), &curve, &args.out.out, &output)?;
     }
     Ok(())
 }
@@ -172,10 +208,9 @@ fn write_metrics(columns: &[String], fields: &[String], path: &Path) -> Result<(
 fn write_csv(trace: &Trace, path: &Path) -> Result<()> {
     let mut w = csv::Writer::from_path(path).with_context(|| format!("writing {}", path.display()))?;
     let header = ["time_s", "tip_w_mm", "tip_acc_m_s2", "root_M_Nm", "root_strain_ue", "tip_rel_deflection"];
-    let extra = ["tip_v_mm", "tip_phi_mrad", "root_strain_lat_ue", "root_strain_max_ue"];
-    w.write_record(header.iter().chain(&extra))?;
-    let axes: Vec<&[f64]> = THREE_AXES.iter().map(|n| trace.series(n).unwrap_or(&[])).collect();
-    let scale = [1e3, 1e3, 1e6, 1e6];
+    w.write_record(header.iter().chain(THREE_AXES.iter().map(|a| &a.1)))?;
+    let axes: Vec<&[f64]> = THREE_AXES.iter().map(|a| trace.series(a.0).unwrap_or(&[])).collect();
+    let scale = THREE_AXES.map(|a| a.2);
     for k in 0..trace.time.len() {
         let mut row = vec![
             trace.time[k].to_string(),
@@ -246,11 +281,15 @@ fn plot_trace(trace: &Trace, title: &str, path: &Path) -> Result<()> {
     plot::save(&root, path)
 }
 
-fn summary(trace: &Trace, title: &str) {
+/// What the trace says, over t ≥ `settle` when given (`trace` is that part).
+fn summary(trace: &Trace, title: &str, settle: Option<f64>) -> Result<()> {
     let mm = |m: f64| 1e3 * m;
-    let peak = trace.tip_w.iter().fold(0.0_f64, |a, w| a.max(w.abs()));
+    let peak = metrics::max_abs(&trace.tip_w);
     let p2p = analysis::peak_to_peak(&trace.tip_w);
     println!("{title}");
+    if let Some(t) = settle {
+        println!("  settled: every number below is over t ≥ {t} s (simulate.csv holds the whole run)");
+    }
     println!("  natural frequencies f[n] from the FMU: {}", hz_list(&trace.frequencies));
     println!("  NΩ̄ = {:.4}", trace.n_omega_bar);
     println!("  peak |tip deflection|   {:.4} mm", mm(peak));
@@ -258,19 +297,42 @@ fn summary(trace: &Trace, title: &str) {
     // The paper's "microstrain": peak-to-peak tip deflection over L.
     let relative = analysis::peak_to_peak(&trace.rel_deflection);
     println!("  relative deviation      {:.1}e-6 peak to peak (w(L)/L, the paper's \"microstrain\")", 1e6 * relative);
-    let strain = trace.root_strain.iter().fold(0.0_f64, |a, e| a.max(e.abs()));
-    let moment = trace.root_m.iter().fold(0.0_f64, |a, m| a.max(m.abs()));
+    let strain = metrics::max_abs(&trace.root_strain);
+    let moment = metrics::max_abs(&trace.root_m);
     println!("  peak |root strain|      {:.3} µε, peak |root M| {:.2} N·m", 1e6 * strain, moment);
+    println!("  every output that moved:  {:<16} {:>14} {:>14}", "output", "peak |x|", "peak-to-peak");
+    for (name, scale, unit) in metrics::AXES {
+        let series = trace.series(name).with_context(|| format!("the run did not record {name}"))?;
+        if series.iter().all(|&v| v == 0.0) {
+            continue;
+        }
+        let (peak, p2p) = (scale * metrics::max_abs(series), scale * analysis::peak_to_peak(series));
+        println!("    {name:<24} {:>14} {:>14} {unit}", significant(peak), significant(p2p));
+    }
+    let governing = metrics::governing_strain(trace)?;
+    let why = if governing == "root.strain_max" {
+        "the lateral plane moves: the peak bending strain round the section"
+    } else {
+        "the lateral plane is at rest: the vertical bending strain"
+    };
+    println!("  governing strain        {governing} ({why})");
     let dominant = analysis::dominant_frequencies(&trace.tip_w, trace.step, 3);
     println!("  dominant frequencies    {}", hz_list(&dominant));
     let Some(&f2) = trace.frequencies.get(1) else {
         println!("  beat period             needs f[2]: run with --modes 2 or more");
-        return;
+        return Ok(());
     };
     match trace.beat_period(f2) {
         Some(beat) => println!("  beat period             {beat:.3} s (envelope of the band around f[2] = {f2:.2} Hz)"),
         None => println!("  beat period             none (steady or non-repeating amplitude around f[2] = {f2:.2} Hz)"),
     }
+    Ok(())
+}
+
+/// `v` to 7 significant digits, in plain decimals.
+fn significant(v: f64) -> String {
+    let decimals = if v == 0.0 || !v.is_finite() { 0 } else { (6 - v.abs().log10().floor() as i32).max(0) as usize };
+    format!("{v:.decimals$}")
 }
 
 pub fn hz_list(f: &[f64]) -> String {

@@ -36,12 +36,17 @@ fn simulate_variant_3_beats_at_two_seconds_with_half_a_millimetre() {
     let mut csv = csv::Reader::from_path(dir.join("simulate.csv")).unwrap();
     let header: Vec<String> = csv.headers().unwrap().iter().map(String::from).collect();
     let columns = ["time_s", "tip_w_mm", "tip_acc_m_s2", "root_M_Nm", "root_strain_ue", "tip_rel_deflection"];
-    let three_axes = ["tip_v_mm", "tip_phi_mrad", "root_strain_lat_ue", "root_strain_max_ue"];
+    let three_axes = ["tip_v_mm", "tip_phi_mrad", "root_strain_lat_ue", "root_strain_max_ue", "root_tau_MPa"];
     assert_eq!(header, [&columns[..], &three_axes[..]].concat());
     let rows: Vec<Vec<f64>> = csv.records().map(|r| r.unwrap().iter().map(|v| v.parse().unwrap()).collect()).collect();
     // The paper's load is vertical: the lateral plane and torsion stay at rest,
     // and the peak strain round the section is the vertical one's magnitude.
-    assert!(rows.iter().all(|r| r[6] == 0.0 && r[7] == 0.0 && r[8] == 0.0 && r[9] == r[4].abs()));
+    assert!(rows.iter().all(|r| r[6] == 0.0 && r[7] == 0.0 && r[8] == 0.0 && r[9] == r[4].abs() && r[10] == 0.0));
+    // so the summary lists the vertical family and the section's peak, and the vertical strain governs
+    for (output, moved) in [("tip.w", true), ("tip.v", false), ("tip.phi", false), ("root.strain_lat", false)] {
+        assert_eq!(text.lines().any(|l| l.split_whitespace().next() == Some(output)), moved, "{output}:\n{text}");
+    }
+    assert!(row(&text, "governing strain").contains("root.strain (the lateral plane is at rest"), "{text}");
     let last_time = rows.last().unwrap()[0];
     assert!((last_time - 8.0).abs() < 1e-3, "ends at {last_time} s");
     let peak = rows.iter().map(|r| r[1].abs()).fold(0.0, f64::max);
