@@ -67,7 +67,8 @@ fn importer_reads_every_variable_back() {
 
 #[test]
 fn every_real_has_a_unit_or_is_dimensionless_by_name() {
-    let dimensionless = ["gamma", "zeta", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3", "NomegaBar"];
+    let dimensionless =
+        ["gamma", "zeta", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3", "NomegaBar", "tailRotor.a1", "tailRotor.a2"];
     for v in table().iter().filter(|v| v.kind == tailboom::fmi::variables::Kind::Real) {
         assert!(v.unit.is_some() || dimensionless.contains(&v.name.as_str()), "{} has no unit", v.name);
         assert!(!v.description.is_empty(), "{} has no description", v.name);
