@@ -180,6 +180,11 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         }
         .to_string()
             + if args.tail_rotor { " + tail rotor" } else { "" }
+            + match args.run.start {
+                Start::Rest => "",
+                Start::Static => ", static start",
+                Start::Periodic => ", periodic start",
+            }
     );
     let png_path = args.out.out.join("simulate.png");
     plot_trace(&trace, &title, &png_path)?;
@@ -300,7 +305,7 @@ fn summary(trace: &Trace, title: &str, settle: Option<f64>) -> Result<()> {
     let strain = metrics::max_abs(&trace.root_strain);
     let moment = metrics::max_abs(&trace.root_m);
     println!("  peak |root strain|      {:.3} µε, peak |root M| {:.2} N·m", 1e6 * strain, moment);
-    println!("  every output that moved:  {:<16} {:>14} {:>14}", "output", "peak |x|", "peak-to-peak");
+    println!("  {:<26} {:>14} {:>14}", "every output that moved", "peak |x|", "peak-to-peak");
     for (name, scale, unit) in metrics::AXES {
         let series = trace.series(name).with_context(|| format!("the run did not record {name}"))?;
         if series.iter().all(|&v| v == 0.0) {
