@@ -654,6 +654,7 @@ impl ModalLoad {
     }
 
     /// Projects new point loads onto the modes, with the strip part kept.
+    #[inline]
     fn update_points(&mut self, modes: &[Mode], total: f64, tip: f64) {
         for ((f, m), s) in self.modal.iter_mut().zip(modes).zip(&self.strips) {
             *f = m.per_total * total + m.per_tip * tip + s;

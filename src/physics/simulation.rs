@@ -203,6 +203,7 @@ impl Simulation {
 
     /// Advances every family by `h` > 0 exactly (an idle one costs nothing).
     /// False if the state overflowed (parameters or inputs out of range).
+    #[inline]
     pub fn step(&mut self, h: f64) -> bool {
         let [vertical, lateral, torsion] = &mut self.families;
         // `&` rather than `&&`: every family steps.
