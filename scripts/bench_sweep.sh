@@ -1,66 +1,78 @@
 #!/usr/bin/env bash
-# Sweep throughput: 1,000 variant-3 cases of 2 s at 1 degree of azimuth
-# (step 1/(360*6.023) s), distinct by their damping zeta = k*1e-5.
-# `tailboom sweep` serial (1 thread) and on 2 threads, interleaved REPEAT
-# times (default 5: this VM's speed drifts, so compare medians); then fmpy
-# serial and a Dask LocalCluster of 2 workers, once. The sweeps print the
-# cost per case of the FMU's set-up and stepping beside the analysis and the
-# rest. Run it on an otherwise idle machine; NO_BUILD=1 measures the
-# binaries already built.
+# Sweep throughput: CASES (default 4,000) variant-3 cases of 2 s at 1 degree of azimuth (step
+# 1/(360*6.023) s), distinct by their damping zeta = k*1e-6.
+#   1. `tailboom sweep --jobs 2`;
+#   2. examples/python/dask_sweep.py against a scheduler and two workers (`dask scheduler`,
+#      `dask worker --nthreads 1`, tcp on 127.0.0.1) already running: the same binary and FMU, shipped
+#      by the client, run each chunk;
+# interleaved REPEAT times (default 5: this VM's speed drifts, so compare medians); then
+#   3. the Dask path on a LocalCluster of 2 workers, once, with its start-up.
+# Every Dask sweep.csv is checked to equal the native one byte for byte. Run it on an otherwise idle
+# machine; NO_BUILD=1 measures the binaries already built.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ -z "${NO_BUILD:-}" ]; then
   [ -f target/fmu/TailBoom.fmu ] || cargo run --release -p fmu-build  # repack to measure the current tree
   cargo build --release -p tailboom-cli
 fi
+py=.venv/bin/python
+cases=${CASES:-4000}
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-python3 -c "print('zeta'); [print(k * 1e-5) for k in range(1000)]" >"$work/cases.csv"
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -- -"$p" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+python3 -c "print('zeta'); [print(k * 1e-6) for k in range($cases)]" >"$work/cases.csv"
 
-sweep() {  # sweep JOBS: one fresh sweep (a reused --out would resume and skip everything)
-  rm -rf "$work/out"
-  target/release/tailboom sweep --cases "$work/cases.csv" --duration 2 --jobs "$1" --out "$work/out" | grep -v wrote
+start() {  # start NAME CMD...: in its own process group, so that cleanup ends it and what it started
+  setsid "${@:2}" >"$work/$1.log" 2>&1 &
+  pids+=($!)
+}
+start scheduler .venv/bin/dask scheduler --host 127.0.0.1 --port 0 --no-dashboard --scheduler-file "$work/scheduler.json"
+for _ in $(seq 100); do [ -s "$work/scheduler.json" ] && break; sleep 0.1; done
+sleep 0.2
+address=$($py -c "import json, sys; print(json.load(open(sys.argv[1]))['address'])" "$work/scheduler.json")
+for k in 1 2; do
+  start "worker$k" .venv/bin/dask worker "$address" --host 127.0.0.1 --nthreads 1 --no-dashboard \
+    --local-directory "$work/w$k"
+done
+$py -c "from distributed import Client; Client('$address', timeout=60).wait_for_workers(2, timeout=60)"
+
+native() {
+  rm -rf "$work/native"
+  target/release/tailboom sweep --cases "$work/cases.csv" --duration 2 --jobs 2 --out "$work/native" | grep -v wrote
+}
+on_dask() {  # on_dask DIR OPTIONS...: one fresh Dask sweep, timed end to end, checked against the native rows
+  local dir=$work/$1 t0
+  rm -rf "$dir"
+  t0=$(date +%s.%N)
+  $py examples/python/dask_sweep.py --cases "$work/cases.csv" --duration 2 --quiet --out "$dir" "${@:2}" | grep -v wrote
+  $py -c "print(f'end to end (python start to sweep.csv): {$cases / ($(date +%s.%N) - $t0):.1f} cases/s')"
+  cmp -s "$dir/sweep.csv" "$work/native/sweep.csv" || { echo "bench: $dir/sweep.csv differs from the native one"; exit 1; }
 }
 
-head -501 "$work/cases.csv" >"$work/half1.csv"
-{ echo zeta; tail -n +502 "$work/cases.csv"; } >"$work/half2.csv"
-pair() {  # the machine's own 2-core ceiling: two independent serial sweeps of 500 cases at once
-  rm -rf "$work/h1" "$work/h2"
-  local t0; t0=$(date +%s.%N)
-  target/release/tailboom sweep --cases "$work/half1.csv" --duration 2 --jobs 1 --out "$work/h1" >/dev/null &
-  target/release/tailboom sweep --cases "$work/half2.csv" --duration 2 --jobs 1 --out "$work/h2" >/dev/null
-  wait
-  python3 -c "print(f'1000 cases in two processes: {1000 / ($(date +%s.%N) - $t0):.1f} cases/s (pair)')"
-}
-
+native >/dev/null
+echo "== warm-up: the first sweep ships the binary and the FMU to the workers"
+on_dask warm --scheduler "$address"
 for k in $(seq "${REPEAT:-5}"); do
-  echo "== run $k: tailboom sweep, 1 thread (serial)"; sweep 1
-  echo "== run $k: tailboom sweep, 2 threads"; sweep 2
-  echo "== run $k: two serial sweeps side by side"; pair
-done | tee "$work/rust.txt"
-python3 - "$work/rust.txt" <<'PY'
+  echo "== run $k: tailboom sweep --jobs 2"; native
+  echo "== run $k: Dask, scheduler and 2 workers from the dask CLI"; on_dask cluster --scheduler "$address"
+done | tee "$work/runs.txt"
+echo "== Dask LocalCluster, 2 workers (start-up included end to end, and printed apart)"
+on_dask local --workers 2 | tee "$work/local.txt"
+python3 - "$work/runs.txt" "$work/local.txt" <<'PY'
 import re, statistics, sys
-text = open(sys.argv[1]).read()
-rates = {1: [], 2: []}
-for m in re.finditer(r"on (\d) threads: ([\d.]+) cases/s", text):
-    rates[int(m[1])].append(float(m[2]))
-pair = statistics.median(float(m[1]) for m in re.finditer(r"([\d.]+) cases/s \(pair\)", text))
-one, two = statistics.median(rates[1]), statistics.median(rates[2])
-print(f"== median: serial {one:.0f} cases/s, 2 threads {two:.0f} cases/s (x{two / one:.2f}), "
-      f"two serial processes {pair:.0f} cases/s (x{pair / one:.2f})")
+text, local = open(sys.argv[1]).read(), open(sys.argv[2]).read()
+native = statistics.median(float(m[1]) for m in re.finditer(r"on 2 threads: ([\d.]+) cases/s", text))
+sweep = statistics.median(float(m[1]) for m in re.finditer(r"on the cluster: ([\d.]+) cases/s", text))
+e2e = statistics.median(float(m[1]) for m in re.finditer(r"end to end .*: ([\d.]+) cases/s", text))
+lsweep = float(re.search(r"on the cluster: ([\d.]+) cases/s", local)[1])
+lstart = float(re.search(r"([\d.]+) s to start or reach the cluster", local)[1])
+le2e = float(re.search(r"end to end .*: ([\d.]+) cases/s", local)[1])
+print(f"== median: tailboom sweep --jobs 2 {native:.0f} cases/s; Dask CLI cluster {sweep:.0f} cases/s "
+      f"(x{sweep / native:.2f}), end to end {e2e:.0f} cases/s (x{e2e / native:.2f}); "
+      f"LocalCluster {lsweep:.0f} cases/s (x{lsweep / native:.2f}), {lstart:.1f} s start-up, "
+      f"end to end {le2e:.0f} cases/s (x{le2e / native:.2f})")
 PY
-
-echo "== fmpy, serial in one process (the Dask task code, no Dask)"
-.venv/bin/python - "$work/cases.csv" <<'PY'
-import sys, time
-sys.path.insert(0, "examples/python")
-import dask_sweep as d
-cols, rows = d.read_cases(sys.argv[1])
-t0 = time.perf_counter()
-d.run_chunk("target/fmu/TailBoom.fmu", cols, rows, 2.0, 1.0 / (360 * 6.023))
-dt = time.perf_counter() - t0
-print(f"{len(rows)} cases in {dt:.2f} s: {len(rows) / dt:.1f} cases/s")
-PY
-echo "== Dask LocalCluster, 2 workers (cluster start-up not timed)"
-.venv/bin/python examples/python/dask_sweep.py "$work/cases.csv" --duration 2 --workers 2 --chunk 25 \
-  --out "$work/dask" | grep -v wrote

@@ -18,7 +18,9 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 if [ "${1:-}" = "--python" ]; then
-  if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, libcosimpy, pytest" 2>/dev/null; then
+  # an older .venv may lack a later requirement: rainflow, distributed, matplotlib (the examples' plots)
+  if [ ! -x .venv/bin/python ] \
+    || ! .venv/bin/python -c "import fmpy, libcosimpy, pytest, rainflow, distributed, matplotlib" 2>/dev/null; then
     echo "setup: creating .venv with the pinned Python masters"
     python3 -m venv .venv
     .venv/bin/pip install -q --upgrade pip

@@ -14,6 +14,7 @@ mod paper;
 mod params;
 mod plot;
 mod progress;
+mod sample;
 mod simulate;
 mod sweep;
 mod sweep_map;
@@ -59,7 +60,8 @@ enum Command {
     /// A row holds the case's columns, then peak_tip_w [m], peak_root_strain, beat_period [s] (empty
     /// where there is none), dominant_frequency [Hz], rotor_margin, margin_mode, margin_order,
     /// damage_per_hour, life_hours [h] and error (empty where the case ran). Also draws
-    /// DIR/sweep_map.png. Cases already in DIR/sweep.csv are skipped.
+    /// DIR/sweep_map.png. Cases already in DIR/sweep.csv are skipped. The cases come from --cases,
+    /// --grid, or --sample N with --dist NAME=normal(MEAN,SD) / NAME=uniform(LO,HI) (seeded, --lhs).
     Sweep(sweep::SweepArgs),
 }
 

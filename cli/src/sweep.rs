@@ -4,6 +4,7 @@
 
 use crate::cases::Cases;
 use crate::master::{self, Fmu, Setup};
+use crate::sample::{self, Sampling};
 use crate::metrics::{self, MetricArgs};
 use crate::progress::Progress;
 use crate::simulate::RunArgs;
@@ -14,6 +15,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::collections::HashSet;
 use std::fs::OpenOptions;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
@@ -28,6 +30,26 @@ pub struct SweepArgs {
     /// A grid axis instead of --cases: NAME=LO:HI:COUNT or NAME=V1,V2,… (repeatable; the product of the axes)
     #[arg(long, value_name = "NAME=SPEC")]
     pub grid: Vec<String>,
+    /// Monte Carlo instead of --cases or --grid: N cases drawn from the --dist distributions
+    #[arg(long, value_name = "N")]
+    pub sample: Option<usize>,
+    /// A sampled parameter: NAME=normal(MEAN,SD) or NAME=uniform(LO,HI) (repeatable; with --sample)
+    #[arg(long, value_name = "NAME=DIST")]
+    pub dist: Vec<String>,
+    /// Draw --sample as a Latin hypercube: one draw in each of N equally likely strata per parameter
+    #[arg(long)]
+    pub lhs: bool,
+    /// Seed of --sample's random stream: the same seed draws the same cases
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Write the cases (from --cases, --grid or --sample, checked against the FMU) as CSV to FILE,
+    /// print sweep.csv's header and run nothing
+    #[arg(long, value_name = "FILE", hide = true)]
+    pub cases_out: Option<PathBuf>,
+    /// Run every case and write the header and rows of sweep.csv, in case order, to FILE (- for
+    /// stdout) instead of DIR: no resume, no map. The Dask workers' chunk runner.
+    #[arg(long, value_name = "FILE", hide = true)]
+    pub rows_out: Option<PathBuf>,
     /// Worker threads, each running its own FMU instance [default: all cores]
     #[arg(long)]
     pub jobs: Option<usize>,
@@ -54,17 +76,29 @@ struct Job<'a> {
     cases: &'a Cases,
     args: &'a MetricArgs,
     curve: SnCurve,
-    writer: Mutex<csv::Writer<std::fs::File>>,
     /// Summed over the cases that ran: set-up and stepping of the FMU, analysis.
     spent: Mutex<[Duration; 3]>,
 }
 
 fn read_cases(args: &SweepArgs, fmu: &Fmu) -> Result<Cases> {
-    let cases = match (&args.cases, args.grid.is_empty()) {
-        (Some(path), true) => Cases::read(path)?,
-        (None, false) => Cases::grid(&args.grid)?,
-        _ => bail!("give either --cases FILE or --grid NAME=SPEC axes"),
+    if args.sample.is_none() && (!args.dist.is_empty() || args.lhs) {
+        bail!("--dist and --lhs go with --sample N");
+    }
+    let cases = match (&args.cases, args.grid.is_empty(), args.sample) {
+        (Some(path), true, None) => Cases::read(path)?,
+        (None, false, None) => Cases::grid(&args.grid)?,
+        (None, true, Some(count)) => {
+            sample::cases(&Sampling { count, dists: &args.dist, lhs: args.lhs, seed: args.seed })?
+        }
+        _ => bail!("give one of --cases FILE, --grid NAME=SPEC axes or --sample N with --dist"),
     };
+    // A distribution draws real numbers: an integer or boolean parameter would refuse them.
+    for name in cases.columns.iter().filter(|_| args.sample.is_some()) {
+        let var = fmu.parameter(name).with_context(|| format!("--dist {name}"))?;
+        if !matches!(var.elem, fmi::schema::fmi2::ScalarVariableElement::Real(_)) {
+            bail!("--dist {name}: {name} is not a Real parameter, so it cannot be drawn from a distribution");
+        }
+    }
     // A misspelt column would fail every case: refuse it before any runs.
     for name in &cases.columns {
         fmu.parameter(name).with_context(|| format!("case column {name:?}"))?;
@@ -77,6 +111,18 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     let cases = read_cases(args, &fmu)?;
     let header: Vec<String> =
         cases.columns.iter().cloned().chain(args.metrics.columns()).chain(["error".into()]).collect();
+    if let Some(path) = &args.cases_out {
+        // The run's own options checked too, so that a client learns of a bad one before anything runs.
+        args.run.setup(&args.beam, true)?;
+        args.metrics.sn.curve()?;
+        write_cases(&cases, path)?;
+        let mut w = csv::Writer::from_writer(std::io::stdout().lock());
+        w.write_record(&header)?; // sweep.csv's header, for the client to check a resumed file against
+        return Ok(w.flush()?);
+    }
+    if let Some(path) = &args.rows_out {
+        return run_rows(args, &fmu, &cases, &header, path);
+    }
     std::fs::create_dir_all(&args.out.out).with_context(|| format!("creating {}", args.out.out.display()))?;
     let path = args.out.out.join("sweep.csv");
     let done = finished_cases(&path, &header, cases.columns.len())?;
@@ -92,9 +138,9 @@ pub fn run(args: &SweepArgs) -> Result<()> {
         cases: &cases,
         args: &args.metrics,
         curve: args.metrics.sn.curve()?,
-        writer: Mutex::new(appender(&path, &header, done.is_empty())?),
         spent: Mutex::new([Duration::ZERO; 3]),
     };
+    let writer = Mutex::new(appender(&path, &header, done.is_empty())?);
     let threads = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads.max(1)).build()?;
     let bar = bar(pending.len());
@@ -102,26 +148,85 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     let failed: usize = pool.install(|| {
         pending
             .par_iter()
-            .map(|&k| job.case(k, &bar))
+            .map(|&k| job.case(k, &writer, &bar))
             .collect::<Result<Vec<bool>>>()
             .map(|f| f.iter().filter(|&&x| x).count())
     })?;
     let wall = started.elapsed();
     bar.finish_and_clear();
-    drop(job.writer);
+    drop(writer);
     sort_rows(&path, &cases)?;
     timing(pending.len(), failed, threads, wall, *job.spent.lock().expect("timing lock"));
     let png = args.out.out.join("sweep_map.png");
-    if sweep_map::draw(&path, &cases, args.map.as_deref(), &args.map_metric, &png)? {
+    // Scattered draws make no grid: a map of a sample only when asked for.
+    let map = args.sample.is_none() || args.map.is_some();
+    if map && sweep_map::draw(&path, &cases, args.map.as_deref(), &args.map_metric, &png)? {
         println!("wrote {}", png.display());
     }
     println!("wrote {}", path.display());
     Ok(())
 }
 
+/// Every case of `cases`, its rows in case order to `path`: what one Dask
+/// task runs. The rows are those `run` writes, from the same code.
+fn run_rows(args: &SweepArgs, fmu: &Fmu, cases: &Cases, header: &[String], path: &Path) -> Result<()> {
+    master::capture_messages();
+    let job = Job {
+        fmu,
+        base: args.run.setup(&args.beam, true)?,
+        cases,
+        args: &args.metrics,
+        curve: args.metrics.sn.curve()?,
+        spent: Mutex::new([Duration::ZERO; 3]),
+    };
+    let threads = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads.max(1)).build()?;
+    let started = Instant::now();
+    let rows: Vec<(Vec<String>, bool)> =
+        pool.install(|| (0..cases.rows.len()).into_par_iter().map(|k| job.row(k)).collect());
+    let wall = started.elapsed();
+    let out: Box<dyn Write> = if path == Path::new("-") {
+        Box::new(std::io::stdout().lock())
+    } else {
+        Box::new(std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?)
+    };
+    let mut w = csv::Writer::from_writer(std::io::BufWriter::new(out));
+    w.write_record(header)?;
+    for (row, _) in &rows {
+        w.write_record(row)?;
+    }
+    w.flush().with_context(|| format!("writing {}", path.display()))?;
+    let work: f64 = job.spent.lock().expect("timing lock").iter().map(Duration::as_secs_f64).sum();
+    let failed = rows.iter().filter(|(_, f)| *f).count();
+    // One line for the client that sizes the chunks: the cases' own work against the process's wall time.
+    eprintln!("tailboom rows: {} cases ({failed} failed), work {work:.6} s, wall {:.6} s", rows.len(), wall.as_secs_f64());
+    Ok(())
+}
+
+/// The cases as a CSV case file, the same for `--cases` of it.
+fn write_cases(cases: &Cases, path: &Path) -> Result<()> {
+    let mut w = csv::Writer::from_path(path).with_context(|| format!("creating {}", path.display()))?;
+    w.write_record(&cases.columns)?;
+    for row in &cases.rows {
+        w.write_record(row)?;
+    }
+    w.flush().with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
+}
+
 impl Job<'_> {
     /// Runs case `k` and writes its row; Ok(true) when the case failed.
-    fn case(&self, k: usize, bar: &ProgressBar) -> Result<bool> {
+    fn case(&self, k: usize, writer: &Mutex<csv::Writer<std::fs::File>>, bar: &ProgressBar) -> Result<bool> {
+        let (row, failed) = self.row(k);
+        let mut w = writer.lock().expect("writer lock");
+        w.write_record(&row)?;
+        w.flush().context("writing sweep.csv")?; // a killed sweep resumes from here
+        bar.inc(1);
+        Ok(failed)
+    }
+
+    /// Case `k`'s row of sweep.csv, and whether the case failed.
+    fn row(&self, k: usize) -> (Vec<String>, bool) {
         let mut setup = self.base.clone();
         setup.params.extend(self.cases.params(k));
         let result = metrics::run_case(self.fmu, &setup, None, self.args, &self.curve, &mut Progress::silent());
@@ -143,11 +248,7 @@ impl Job<'_> {
                 true
             }
         };
-        let mut w = self.writer.lock().expect("writer lock");
-        w.write_record(&row)?;
-        w.flush().context("writing sweep.csv")?; // a killed sweep resumes from here
-        bar.inc(1);
-        Ok(failed)
+        (row, failed)
     }
 }
 

@@ -1,27 +1,44 @@
-"""A `tailboom sweep` case file on a Dask cluster, through fmpy.
+"""`tailboom sweep` on a Dask cluster: each task runs a chunk of cases through the tailboom binary.
 
-    pip install fmpy "dask[distributed]" rainflow numpy
-    python examples/python/dask_sweep.py CASES.csv [--out DIR] [--duration 10] [--step S]
-        [--scheduler tcp://host:8786] [--workers 2] [--shared-fmu] [--fmu TailBoom.fmu]
+    pip install "dask[distributed]" numpy
+    python examples/python/dask_sweep.py (--cases FILE | --grid NAME=SPEC ... |
+            --sample N --dist NAME=normal(MEAN,SD) --dist NAME=uniform(LO,HI) [--lhs] [--seed S])
+        [--out DIR] [--scheduler tcp://host:8786] [--workers 2] [--chunk N]
+        [--binary target/release/tailboom] [--fmu target/fmu/TailBoom.fmu]
+        [any other option of `tailboom sweep`: --duration 2, --step S, --variant 4, --set NAME=V, --peak OUT, ...]
 
 Without --scheduler it starts a LocalCluster of --workers processes. With one,
-the FMU travels to the workers with the tasks (or, with --shared-fmu, they
-open --fmu at the same path: a shared file system), and this file is
-uploaded so that they can import it.
+the workers need neither this project nor a shared file system: the client
+sends them the tailboom binary and the FMU once (a worker plugin; each worker
+keeps them in its temp dir, by content hash, for the next sweep too). The
+workers need the client's OS and C library, as the binary does.
 
-Each case runs exactly as `tailboom sweep` runs it: the same parameters
-(variant 3 with the built-in rotor load, then the case's columns), the same
-communication steps, and the same metrics, ported from the tailboom-analysis
-crate; the rainflow cycles come from the `rainflow` package. DIR/sweep.csv has
-the columns of `tailboom sweep`'s and equals it to 1e-12.
+A task is `tailboom sweep --cases CHUNK --rows-out -`, the code of `tailboom
+sweep` and its metrics (the tailboom-analysis crate): the rows are
+`tailboom sweep`'s, to the bit. The cases come from the same binary
+(`--cases-out`), so --grid and --sample draw the same cases as there.
+
+Rows stream to disk as chunks finish (DIR/sweep.parts/, one file per chunk,
+written whole), and at the end become DIR/sweep.csv in case order. A worker
+that dies mid-chunk loses nothing: the scheduler runs its chunk elsewhere and
+the chunk's rows are written once, when it completes. Run it again with the
+same --out and it resumes: cases already in sweep.csv or sweep.parts/ are
+skipped, as `tailboom sweep` skips them. Chunks grow from the measured cost
+of a task (starting a process, opening the FMU, Dask's own share) so that it
+stays under 4 % of the chunk's work, and shrink towards the end so that the
+workers finish together. The client holds no per-case Python
+objects: cases stream from a file, and a resume keeps 8 bytes per finished case.
 """
 import argparse
 import csv
 import hashlib
+import io
 import math
 import os
 import pathlib
+import re
 import shutil
+import subprocess
 import sys
 import tempfile
 import time
@@ -29,299 +46,362 @@ import time
 import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-
-# What `tailboom sweep` sets before a case's own columns (its defaults).
-BASE = {"gamma": -0.02914, "zeta": 0.0, "paperRoots": True, "rotor.enabled": True, "nModes": 4}
-BASE_FROM_FMU = ["q_inf", "S_F", "rotor.f"]  # set to the FMU's start values, as the CLI does
-# The default S-N curve of `tailboom`: 7075-T6 (Dowling), strain series, Goodman.
-SN = {"coefficient": 1466e6, "exponent": -0.143, "ultimate": 578e6, "youngs": 71e9}
-METRICS = ["peak_tip_w", "peak_root_strain", "beat_period", "dominant_frequency", "rotor_margin",
-           "margin_mode", "margin_order", "damage_per_hour", "life_hours"]
-MIN_MODULATION = 0.05
+OVERHEAD_MOST = 0.04  # of a chunk's work, its fixed cost at most (under the 5 % asked for) ...
+OVERHEAD_LEAST = 0.01  # ... and at least: larger chunks gain nothing and balance worse
+DASK_TASK_COST = 0.002  # s per task that the worker and scheduler add outside the task (bench_sweep.sh)
+FIRST_CHUNK = 128  # cases per task before any has been measured
+PARTS = "sweep.parts"
 
 
-# ---- trace analysis: tailboom_analysis::trace, operation for operation ----
+# ---- on the workers ----
 
-def band_envelope(x, dt, lo, hi):
-    n = len(x)
-    spectrum = np.fft.fft(np.asarray(x, dtype=float))
-    k = np.arange(n)
-    f = k / (n * dt)
-    keep = (k < (n + 1) // 2) & (f >= lo) & (f <= hi)
-    spectrum = np.where(keep, spectrum * (2.0 / n), 0.0)
-    return np.abs(np.fft.ifft(spectrum) * n)  # the crate's inverse FFT is unnormalised
+def cache_dir():
+    return pathlib.Path(tempfile.gettempdir()) / "tailboom-dask"
 
 
-def trimmed(env):
-    cut = len(env) // 10
-    return env[cut:len(env) - cut]
+def cached(digest, name, data=None):
+    """The path of a payload file on this machine; written (atomically) from `data` if missing."""
+    path = cache_dir() / digest[:32] / name
+    if not path.exists():
+        if data is None:
+            raise RuntimeError(f"{name} {digest[:12]} is not on this worker: was the TailBoom plugin registered?")
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f".{name}.{os.getpid()}")
+        tmp.write_bytes(data)
+        tmp.chmod(0o755)
+        os.replace(tmp, path)
+    return str(path)
 
 
-def modulation_depth(x, dt, carrier):
-    env = trimmed(band_envelope(x, dt, 0.75 * carrier, 1.25 * carrier))
-    lo, hi = min(env, default=math.inf), max(max(env, default=0.0), 0.0)
-    return (hi - lo) / (hi + lo) if hi > 0.0 else 0.0
+try:
+    from distributed.diagnostics.plugin import WorkerPlugin
+except ImportError:  # the module is importable without Dask, e.g. for its helpers
+    WorkerPlugin = object
 
 
-def autocorrelation(x):
-    n = len(x)
-    size = 1 << (2 * n - 1).bit_length()
-    spectrum = np.fft.fft(x, size)
-    power = spectrum.real ** 2 + spectrum.imag ** 2
-    r = np.fft.ifft(power).real * size
-    k = np.arange(n // 2)
-    return r[:n // 2] / (size * (n - k))
+class Payload(WorkerPlugin):
+    """The tailboom binary and the FMU, sent to every worker (those that join later too)."""
+    name = "tailboom-payload"
+
+    def __init__(self, files):
+        self.files = files  # [(sha256, file name, bytes)]
+
+    def setup(self, worker=None):
+        for digest, name, data in self.files:
+            cached(digest, name, data)
 
 
-def beat_period(x, dt, carrier):
-    if not modulation_depth(x, dt, carrier) > MIN_MODULATION:
-        return None
-    env = trimmed(band_envelope(x, dt, 0.75 * carrier, 1.25 * carrier))
-    r = autocorrelation(env - sum(env) / max(len(env), 1))
-    negative = np.flatnonzero(r < 0.0)
-    if len(negative) == 0:
-        return None
-    first_zero = negative[0]
-    best = max(0.0, float(np.max(r[first_zero:])))
-    for k in range(first_zero + 1, max(len(r) - 1, 0)):
-        if r[k] >= 0.5 * best and r[k] >= r[k - 1] and r[k] >= r[k + 1]:
-            return k * dt
-    return None
+WORK = re.compile(r"tailboom rows: (\d+) cases .*work ([\d.]+) s, wall ([\d.]+) s")
 
 
-def dominant_frequency(x, dt):
-    n = len(x)
-    if n < 8:
-        return None
-    x = np.asarray(x, dtype=float)
-    i = np.arange(n)
-    hann = 0.5 - 0.5 * np.cos(2 * math.pi * i / (n - 1))
-    spectrum = np.fft.fft((x - sum(x) / n) * hann)[:n // 2]
-    power = np.maximum(spectrum.real ** 2 + spectrum.imag ** 2, sys.float_info.min)
-    peaks = []
-    for k in range(1, len(power) - 1):
-        if power[k] > power[k - 1] and power[k] >= power[k + 1]:
-            a, b, c = math.log(power[k - 1]), math.log(power[k]), math.log(power[k + 1])
-            shift = 0.5 * (a - c) / (a - 2.0 * b + c)
-            peaks.append(((k + shift) / (n * dt), power[k]))
-    return max(peaks, key=lambda p: p[1])[0] if peaks else None
+def run_chunk(binary, fmu, cases_text, run_args, jobs):
+    """One task: `tailboom sweep --rows-out -` on a chunk of cases (CSV text with its header).
+    Returns (rows as CSV text with the header, cases, seconds of the cases' own work, seconds of the task)."""
+    started = time.perf_counter()
+    exe, model = cached(*binary), cached(*fmu)
+    with tempfile.TemporaryDirectory(prefix="tailboom-chunk-") as d:
+        cases = os.path.join(d, "cases.csv")
+        with open(cases, "w", newline="") as f:
+            f.write(cases_text)
+        cmd = [exe, "sweep", "--cases", cases, "--fmu", model, "--rows-out", "-", "--jobs", str(jobs), *run_args]
+        p = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"tailboom sweep on a chunk failed ({p.returncode}): {p.stderr.strip()}")
+    m = WORK.search(p.stderr)
+    if m is None:
+        raise RuntimeError(f"tailboom sweep did not report its work: {p.stderr.strip()}")
+    return p.stdout, int(m[1]), float(m[2]), time.perf_counter() - started
 
 
-def rotor_margin(frequencies, rotor_f, blades):
-    if not rotor_f > 0.0:
-        return None
-    best = None
-    for n, f in enumerate(frequencies, start=1):
-        for k, name in ((1.0, "1/rev"), (float(blades), "N/rev"), (2.0 * blades, "2N/rev")):
-            order = k * rotor_f
-            margin = (f - order) / order
-            if best is None or abs(margin) < abs(best[0]):
-                best = (margin, n, name)
-    return best
+# ---- on the client ----
+
+def key(values):
+    """A case's 64-bit fingerprint: its values, as text."""
+    return int.from_bytes(hashlib.blake2b("\x1f".join(values).encode(), digest_size=8).digest(), "little")
 
 
-def damage(series):
-    import rainflow
-    e, total = SN["youngs"], 0.0
-    for rng, mean, count, _, _ in rainflow.extract_cycles(series):
-        amplitude, mean = 0.5 * (e * rng), e * mean
-        s_ar = math.inf if mean >= SN["ultimate"] else amplitude / (1.0 - mean / SN["ultimate"])
-        cycles = 0.5 * (s_ar / SN["coefficient"]) ** (1.0 / SN["exponent"]) if s_ar > 0 else math.inf
-        total += count / cycles if cycles > 0 else math.inf  # a mean past sigma_u fails at once
-    return total
+def record_lines(path):
+    """(byte offset, line) of each whole record after the header; a last line cut short by a kill is left out."""
+    with open(path, "rb") as f:
+        f.readline()
+        while True:
+            at = f.tell()
+            line = f.readline()
+            if not line.endswith(b"\n"):
+                return
+            yield at, line
 
 
-# ---- one case through the FMU, as tailboom's master runs it ----
-
-_FMU = {}  # per worker process: sha256 or path -> (unzipped dir, model description, library)
-
-
-def open_fmu(fmu):
-    """`fmu` is a path on a shared file system, or the FMU's bytes."""
-    import ctypes
-    from fmpy import extract, platform, read_model_description, sharedLibraryExtension
-    key = fmu if isinstance(fmu, str) else hashlib.sha256(fmu).hexdigest()
-    if key not in _FMU:
-        path = fmu
-        if not isinstance(fmu, str):
-            path = os.path.join(tempfile.mkdtemp(prefix="tailboom-dask-"), "TailBoom.fmu")
-            with open(path, "wb") as f:
-                f.write(fmu)
-        unzipped, md = extract(path), read_model_description(path)
-        # Held open: fmpy unloads the library with each instance, and loading
-        # it again costs more than a 2 s case.
-        library = ctypes.CDLL(os.path.join(unzipped, "binaries", platform,
-                                           md.coSimulation.modelIdentifier + sharedLibraryExtension))
-        _FMU[key] = (unzipped, md, library)
-    return _FMU[key][:2]
-
-
-def typed(var, text):
-    if var.type == "Real":
-        return float(text)
-    if var.type in ("Integer", "Enumeration"):
-        return int(text)
-    if var.type == "Boolean":
-        if str(text).lower() in ("true", "1"):
-            return True
-        if str(text).lower() in ("false", "0"):
-            return False
-        raise ValueError(f"{text!r} is not a boolean (true, false, 1, 0)")
-    return str(text)
-
-
-def set_value(slave, var, value):
-    setter = {"Real": slave.setReal, "Integer": slave.setInteger, "Enumeration": slave.setInteger,
-              "Boolean": slave.setBoolean, "String": slave.setString}[var.type]
-    setter([var.valueReference], [value])
-
-
-_LOG = {"messages": [], "callbacks": None}
-
-
-def callbacks():
-    """FMI callbacks whose logger keeps the FMU's warnings and errors for the case's error field."""
-    from ctypes import byref
-    from fmpy.fmi2 import defaultCallbacks, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-    if _LOG["callbacks"] is None:
-        def keep(env, name, status, category, message):
-            if status >= 1:  # fmi2Warning and worse, as tailboom keeps them
-                _LOG["messages"].append(message.decode("utf-8", "replace"))
-        cb = fmi2CallbackFunctions()
-        _LOG["logger"] = cb.logger = fmi2CallbackLoggerTYPE(keep)  # referenced: ctypes does not keep it alive
-        cb.allocateMemory, cb.freeMemory = defaultCallbacks.allocateMemory, defaultCallbacks.freeMemory
-        try:  # fmpy's C proxy formats the message's printf arguments first
-            from fmpy.logging import addLoggerProxy
-            addLoggerProxy(byref(cb))
-        except Exception:  # then the raw format string it is
-            pass
-        _LOG["callbacks"] = cb
-    return _LOG["callbacks"]
-
-
-def simulate(unzipped, md, params, duration, step):
-    """(time span, tip.w, root.strain, f[1..n], rotor.f, rotor.N) of one case."""
-    from fmpy.fmi2 import FMU2Slave
-    vars_ = {v.name: v for v in md.modelVariables}
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="dask-sweep")
-    _LOG["messages"].clear()
-    slave.instantiate(callbacks=callbacks())
-    try:
-        slave.setupExperiment(startTime=0.0)
-        settings = dict(BASE, **{n: vars_[n].start for n in BASE_FROM_FMU})
-        for name in ["gamma", "q_inf", "S_F", "zeta", "rotor.f", "paperRoots", "rotor.enabled", "nModes"]:
-            set_value(slave, vars_[name], typed(vars_[name], settings[name]))
-        for name, text in params:
-            set_value(slave, vars_[name], typed(vars_[name], text))
-        slave.enterInitializationMode()
-        slave.exitInitializationMode()
-        n_modes = slave.getInteger([vars_["nModes"].valueReference])[0]
-        rotor_f = slave.getReal([vars_["rotor.f"].valueReference])[0]
-        blades = slave.getInteger([vars_["rotor.N"].valueReference])[0]
-        freqs = slave.getReal([vars_[f"f[{n}]"].valueReference for n in range(1, n_modes + 1)])
-        out = [vars_["tip.w"].valueReference, vars_["root.strain"].valueReference]
-        steps = max(int(math.floor(duration / step + 0.5)), 1)
-        tip, strain = [], []
-        w, e = slave.getReal(out)
-        tip.append(w), strain.append(e)
-        for k in range(steps):
-            slave.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
-            w, e = slave.getReal(out)
-            tip.append(w), strain.append(e)
-        slave.terminate()
-        return steps * step, tip, strain, list(freqs), rotor_f, blades
-    finally:
-        slave.freeInstance()
-
-
-def fmt(v):
-    return "" if v is None else repr(float(v)) if isinstance(v, float) else str(v)
-
-
-def run_case(unzipped, md, columns, row, duration, step):
-    """The sweep.csv fields of one case: its metrics and error."""
-    params = [(n, v) for n, v in zip(columns, row) if v != ""]
-    try:
-        span, tip, strain, freqs, rotor_f, blades = simulate(unzipped, md, params, duration, step)
-    except Exception as e:  # a refused case is a row with its reason
-        said = "; ".join(_LOG["messages"])
-        reason = f"TailBoom.fmu: {said}: {e}" if said else f"{type(e).__name__}: {e}"
-        return [""] * len(METRICS) + [reason.replace("\n", " ")]
-    margin = rotor_margin(freqs, rotor_f, blades)
-    dph = damage(strain) * 3600.0 / span
-    values = [max(abs(v) for v in tip), max(abs(v) for v in strain),
-              beat_period(tip, step, freqs[1]) if len(freqs) > 1 else None,
-              dominant_frequency(tip, step),
-              margin and margin[0], margin and margin[1], margin and margin[2],
-              dph, 1.0 / dph if dph else math.inf]
-    return [fmt(v) for v in values] + [""]
-
-
-def run_chunk(fmu, columns, rows, duration, step):
-    unzipped, md = open_fmu(fmu)
-    return [row + run_case(unzipped, md, columns, row, duration, step) for row in rows]
-
-
-# ---- the sweep ----
-
-def read_cases(path):
+def header_of(path):
     with open(path, newline="") as f:
-        reader = csv.reader(f)
-        columns = [c.strip() for c in next(reader)]
-        return columns, [[v.strip() for v in r] for r in reader if r]
+        return next(csv.reader(f), None)
+
+
+class Done:
+    """The rows already written: (fingerprint of the case, file, byte offset), as numpy arrays."""
+
+    def __init__(self, files, header, width):
+        keys, where, offsets = [], [], []
+        for n, path in enumerate(files):
+            found = header_of(path)
+            if found != header:
+                raise SystemExit(f"error: {path} holds another sweep (columns {found}): "
+                                 "move it or choose another --out")
+            for at, line in record_lines(path):
+                keys.append(key(next(csv.reader([line.decode()]))[:width]))
+                where.append(n)
+                offsets.append(at)
+        self.files = list(files)
+        self.keys = np.array(keys, dtype=np.uint64)
+        self.where = np.array(where, dtype=np.int32)
+        self.offsets = np.array(offsets, dtype=np.int64)
+        self.sorted = np.sort(self.keys)
+
+    def contains(self, k):
+        if not len(self.sorted):
+            return False
+        i = np.searchsorted(self.sorted, np.uint64(k))
+        return i < len(self.sorted) and self.sorted[i] == k
+
+
+def stream_cases(path):
+    """(header line, then the case lines) of a case file as text, one at a time."""
+    with open(path, newline="") as f:
+        yield from f
+
+
+def resolve_cases(a, source, run_args, out):
+    """The cases as `tailboom sweep` reads or draws them, checked against the FMU; sweep.csv's header."""
+    target = out / PARTS / "cases.csv"
+    cmd = [a.binary, "sweep", *source, "--fmu", a.fmu, "--cases-out", str(target), *run_args]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SystemExit(p.stderr.strip() or f"{cmd[0]} failed ({p.returncode})")
+    return target, next(csv.reader([p.stdout]))
+
+
+def assemble(out, cases_path, header, width):
+    """sweep.csv from the old one and the chunks' files, in case order; rows of cases no longer in the
+    case file stay, after the others (as `tailboom sweep` sorts)."""
+    parts = sorted((out / PARTS).glob("chunk-*.csv"))
+    old = [out / "sweep.csv"] if (out / "sweep.csv").exists() else []
+    done = Done(old + parts, header, width)
+    lines = stream_cases(cases_path)
+    next(lines)
+    case_keys = np.fromiter((key(next(csv.reader([line]))) for line in lines), dtype=np.uint64)
+    order = np.argsort(case_keys, kind="stable")  # equal cases: the first one's place
+    sorted_keys = case_keys[order]
+    i = np.minimum(np.searchsorted(sorted_keys, done.keys), max(len(sorted_keys) - 1, 0))
+    found = (sorted_keys[i] == done.keys) if len(sorted_keys) else np.zeros(len(done.keys), bool)
+    position = np.where(found, order[i] if len(order) else 0, np.iinfo(np.int64).max)
+    rank = np.argsort(position, kind="stable")
+    tmp = out / "sweep.csv.tmp"
+    handles = [open(f, "rb") for f in done.files]
+    try:
+        with open(tmp, "wb") as w:
+            if done.files:  # the header as the binary wrote it
+                with open(done.files[0], "rb") as f:
+                    w.write(f.readline())
+            else:
+                w.write((",".join(header) + "\n").encode())
+            for r in rank:
+                h = handles[done.where[r]]
+                h.seek(done.offsets[r])
+                w.write(h.readline())
+    finally:
+        for h in handles:
+            h.close()
+    os.replace(tmp, out / "sweep.csv")
+    shutil.rmtree(out / PARTS)
+    return len(rank)
+
+
+class Sizer:
+    """Cases per task (guided self-scheduling): each task at least enough cases that its fixed cost
+    (starting tailboom, opening the FMU, Dask's share) is under OVERHEAD_MOST of its work; the rest spread
+    over two rounds of all threads, so that chunks shrink towards the end and the workers finish together;
+    never so many that the fixed cost falls below OVERHEAD_LEAST, where a larger chunk gains nothing."""
+
+    def __init__(self, fixed):
+        self.fixed = fixed
+        self.per_case = None  # s of work per case
+        self.overhead = None  # s per task beyond its cases' work
+        self.work = self.task = 0.0
+
+    def measured(self, n, work, task):
+        self.work += work
+        self.task += task
+        per_case, overhead = work / max(n, 1), max(task - work, 0.0) + DASK_TASK_COST
+        a = 0.5 if self.per_case is not None else 1.0
+        self.per_case = (1 - a) * (self.per_case or 0.0) + a * per_case
+        self.overhead = (1 - a) * (self.overhead or 0.0) + a * overhead
+
+    def next(self, remaining, threads):
+        if self.fixed:
+            return self.fixed
+        share = math.ceil(remaining / (2 * threads))
+        if self.per_case is None:
+            return max(1, min(FIRST_CHUNK, share))
+        per_case = max(self.per_case, 1e-9)
+        least = math.ceil(self.overhead / (OVERHEAD_MOST * per_case))
+        most = math.ceil(self.overhead / (OVERHEAD_LEAST * per_case))
+        return max(1, min(most, max(least, share), 1_000_000))
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("cases", help="CSV: FMU parameter names as headers, one case per row")
-    p.add_argument("--fmu", default=str(ROOT / "target/fmu/TailBoom.fmu"))
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+                                epilog="Other options go to `tailboom sweep` as they are.")
+    src = p.add_argument_group("cases, as `tailboom sweep` takes them")
+    src.add_argument("--cases", help="CSV or TOML case file")
+    src.add_argument("--grid", action="append", default=[], metavar="NAME=SPEC")
+    src.add_argument("--sample", type=int, metavar="N")
+    src.add_argument("--dist", action="append", default=[], metavar="NAME=DIST")
+    src.add_argument("--lhs", action="store_true")
+    src.add_argument("--seed")
     p.add_argument("--out", default="out")
-    p.add_argument("--duration", type=float, default=10.0, help="simulated time [s]")
-    p.add_argument("--step", type=float, default=None, help="communication step [s] (default 1 deg of azimuth)")
+    p.add_argument("--binary", default=str(ROOT / "target/release/tailboom"), help="the tailboom binary to send")
+    p.add_argument("--fmu", default=str(ROOT / "target/fmu/TailBoom.fmu"))
     p.add_argument("--scheduler", help="address of a running scheduler, e.g. tcp://host:8786")
     p.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes")
-    p.add_argument("--chunk", type=int, default=10, help="cases per task")
-    p.add_argument("--shared-fmu", action="store_true", help="workers open --fmu at its path")
-    a = p.parse_args(argv)
+    p.add_argument("--chunk", type=int, help="cases per task [default: sized from the measured overhead]")
+    p.add_argument("--task-jobs", type=int, default=1, help="threads of one task's tailboom (one per Dask thread)")
+    p.add_argument("--quiet", action="store_true", help="no progress")
+    a, run_args = p.parse_known_args(argv)
+    for bad in ("--jobs", "--map", "--map-metric", "--rows-out", "--cases-out"):
+        if any(x == bad or x.startswith(bad + "=") for x in run_args):
+            p.error(f"{bad} means nothing here (the Dask threads are the jobs)")
+    source = []
+    if a.cases:
+        source += ["--cases", os.path.abspath(a.cases)]
+    source += [x for g in a.grid for x in ("--grid", g)]
+    if a.sample is not None:
+        source += ["--sample", str(a.sample)]
+    source += [x for d in a.dist for x in ("--dist", d)] + (["--lhs"] if a.lhs else [])
+    source += ["--seed", a.seed] if a.seed is not None else []
+    for path, what in ((a.binary, "the tailboom binary (cargo build --release -p tailboom-cli)"),
+                       (a.fmu, "the FMU (cargo run --release -p fmu-build)")):
+        if not os.path.isfile(path):
+            p.error(f"{path} not found: {what}")
 
-    from dask.distributed import Client, LocalCluster
-    from fmpy import read_model_description
-    # Workers import this module by name (its cache of the unzipped FMU lives there).
-    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-    import dask_sweep
-    columns, rows = read_cases(a.cases)
-    variables = read_model_description(a.fmu).modelVariables
-    rotor_f = float(next(v for v in variables if v.name == "rotor.f").start)
-    step = a.step if a.step is not None else 1.0 / (360.0 * rotor_f)  # the CLI's default step
+    out = pathlib.Path(a.out)
+    (out / PARTS).mkdir(parents=True, exist_ok=True)
+    cases_path, header = resolve_cases(a, source, run_args, out)  # every error of the options, before any run
+    with open(cases_path, newline="") as f:
+        width = len(next(csv.reader(f)))
+    old = [out / "sweep.csv"] if (out / "sweep.csv").exists() else []
+    done = Done(old + sorted((out / PARTS).glob("chunk-*.csv")), header, width)
+    lines = stream_cases(cases_path)
+    case_header = next(lines)
+    total = pending = sum(1 for _ in stream_cases(cases_path)) - 1
+    if len(done.keys):  # what a resume leaves: a pass over the case file, nothing kept
+        body = stream_cases(cases_path)
+        next(body)
+        pending = sum(1 for line in body if not done.contains(key(next(csv.reader([line])))))
+        print(f"{out}: {total - pending} cases already there, {pending} to run")
+    resuming = bool(len(done.keys))
+    del done.keys, done.where, done.offsets  # only the sorted fingerprints are needed while running
 
+    from dask.distributed import Client, LocalCluster, as_completed
+    t0 = time.perf_counter()
     cluster = None if a.scheduler else LocalCluster(n_workers=a.workers, threads_per_worker=1,
                                                     processes=True, dashboard_address=None)
     client = Client(a.scheduler or cluster)
+    startup = time.perf_counter() - t0
+    failed = ran = 0
     try:
-        if a.scheduler:
-            client.upload_file(__file__)  # the workers import this module by name
-        fmu = os.path.abspath(a.fmu) if a.shared_fmu else client.scatter(
-            pathlib.Path(a.fmu).read_bytes(), broadcast=True)
-        chunks = [rows[i:i + a.chunk] for i in range(0, len(rows), a.chunk)]
+        # The workers import this file by name (the plugin's class and the task live here).
+        sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+        import dask_sweep
+        client.upload_file(__file__)
+        files = []
+        for path, name in ((a.binary, "tailboom"), (a.fmu, "TailBoom.fmu")):
+            data = pathlib.Path(path).read_bytes()
+            files.append((hashlib.sha256(data).hexdigest(), name, data))
+        client.register_plugin(dask_sweep.Payload(files), name=dask_sweep.Payload.name)
+        binary, fmu = [(d, n) for d, n, _ in files]
+        del files
+        client.wait_for_workers(1, timeout=60)
         started = time.perf_counter()
-        futures = client.map(dask_sweep.run_chunk, [fmu] * len(chunks), [columns] * len(chunks), chunks,
-                             [a.duration] * len(chunks), [step] * len(chunks), pure=False)
-        results = [row for chunk in client.gather(futures) for row in chunk]
+        shipped = started - t0 - startup
+        sizer = Sizer(a.chunk)
+        queue = as_completed()
+        inflight = {}
+        left = pending
+        chunks = 0
+        last_shown = 0.0
+
+        def threads():
+            return max(1, sum(client.nthreads().values()))
+
+        def submit():
+            nonlocal left, chunks
+            n = sizer.next(left, threads())
+            text, count = [case_header], 0
+            for line in lines:
+                if resuming and done.contains(key(next(csv.reader([line])))):
+                    continue
+                text.append(line)
+                count += 1
+                if count == n:
+                    break
+            if count == 0:
+                return False
+            left -= count
+            f = client.submit(dask_sweep.run_chunk, binary, fmu, "".join(text), run_args, a.task_jobs,
+                              pure=False)
+            inflight[f.key] = (time.perf_counter(), count)
+            chunks += 1
+            queue.add(f)
+            return True
+
+        while len(inflight) < 2 * threads() and submit():
+            pass
+        for f in queue:
+            submitted, count = inflight.pop(f.key)
+            rows, n, work, task = f.result()  # a chunk that failed raises here; rows written so far stay
+            f.release()
+            if n != count:
+                raise RuntimeError(f"a chunk of {count} cases came back with {n} rows")
+            reader = csv.reader(io.StringIO(rows))
+            got = next(reader)
+            if got != header:
+                raise RuntimeError(f"a chunk came back with the columns {got}, not {header}")
+            failed += sum(1 for r in reader if r and r[-1])
+            part = out / PARTS / f"chunk-{time.time_ns():020d}.csv"
+            tmp = part.with_suffix(".tmp")
+            tmp.write_text(rows)
+            os.replace(tmp, part)  # whole or not at all: a resume never sees half a chunk
+            ran += n
+            sizer.measured(n, work, task)
+            while len(inflight) < 2 * threads() and submit():
+                pass
+            now = time.perf_counter()
+            tty = sys.stderr.isatty()
+            if not a.quiet and (now - last_shown > (0.5 if tty else 5.0) or not inflight):
+                last_shown = now
+                rate = ran / (now - started)
+                eta = (pending - ran) / rate if rate else math.inf
+                line = (f"dask sweep: {ran}/{pending} cases, {rate:.0f} cases/s, {eta:.0f} s left, "
+                        f"{threads()} threads, {chunks} tasks")
+                print(f"\r{line}   " if tty else line, end="\n" if not (tty and inflight) else "",
+                      file=sys.stderr, flush=True)
         wall = time.perf_counter() - started
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
-    out = pathlib.Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-    with open(out / "sweep.csv", "w", newline="") as f:
-        w = csv.writer(f, lineterminator="\n")
-        w.writerow(columns + METRICS + ["error"])
-        w.writerows(results)
-    failed = sum(1 for r in results if r[-1])
-    print(f"{len(rows)} cases ({failed} failed) in {wall:.2f} s: {len(rows) / wall:.1f} cases/s")
-    print(f"wrote {out / 'sweep.csv'}")
+    t1 = time.perf_counter()
+    rows = assemble(out, cases_path, header, width)
+    assembled = time.perf_counter() - t1
+    if ran:
+        overhead = (sizer.task - sizer.work) / sizer.work if sizer.work else math.nan
+        print(f"{ran} cases ({failed} failed) in {wall:.2f} s on the cluster: {ran / wall:.1f} cases/s; "
+              f"{chunks} tasks, their overhead {100 * overhead:.1f} % of the work (starting tailboom, "
+              f"opening the FMU); {startup:.2f} s to start or reach the cluster, {shipped:.2f} s to ship the "
+              f"binary and the FMU, {assembled:.2f} s to write sweep.csv")
+    else:
+        print("nothing to run")
+    print(f"wrote {out / 'sweep.csv'} ({rows} rows)")
 
 
 if __name__ == "__main__":

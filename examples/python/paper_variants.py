@@ -1,18 +1,19 @@
 """The paper's variants 2, 3 and 5 (Table 3) through TailBoom.fmu with fmpy.
 
-    pip install fmpy matplotlib      # matplotlib is optional: without it, CSV only
+    pip install fmpy matplotlib      # both in tests/python/requirements.txt (scripts/setup.sh --python)
     python examples/python/paper_variants.py [path/to/TailBoom.fmu]
 
-Writes out/variant{2,3,5}.csv and, with matplotlib, out/paper_variants.png.
+Writes out/variant{2,3,5}.csv and out/paper_variants.png.
 """
 import os
 import pathlib
 import sys
 
-import numpy as np
-from fmpy import simulate_fmu
-
 os.environ.setdefault("MPLBACKEND", "Agg")  # files only: no display needed
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from fmpy import simulate_fmu  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = sys.argv[1] if len(sys.argv) > 1 else str(ROOT / "target/fmu/TailBoom.fmu")
@@ -32,12 +33,6 @@ for variant, gamma in GAMMA.items():
           f"(half peak-to-peak), peak root strain {np.max(np.abs(strain_ue)):.1f} microstrain")
     np.savetxt(OUT / f"variant{variant}.csv", np.column_stack([t, w_mm, strain_ue]), delimiter=",",
                header="time_s,tip_w_mm,root_strain_ue", comments="")
-
-try:
-    import matplotlib.pyplot as plt
-except ImportError:
-    print(f"matplotlib not installed: wrote CSV only, to {OUT}/")
-    sys.exit(0)
 
 fig, axes = plt.subplots(len(traces), 1, sharex=True, figsize=(9, 7))
 for ax, (variant, (t, w_mm)) in zip(axes, traces.items()):
