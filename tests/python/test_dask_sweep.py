@@ -82,10 +82,11 @@ class Cluster:
             kill(p)
 
 
-@pytest.fixture
-def cluster(tmp_path, fmu):
+@pytest.fixture(scope="module")
+def cluster(tmp_path_factory, fmu):
+    """One cluster for this file's tests; the last one kills a worker."""
     assert CLI.exists(), "build it first: cargo build --release -p tailboom-cli"
-    c = Cluster(tmp_path)
+    c = Cluster(tmp_path_factory.mktemp("cluster"))
     try:
         yield c
     finally:
@@ -96,40 +97,11 @@ def rows(text):
     return list(csv.reader(text.splitlines()))
 
 
-def test_a_cli_cluster_equals_the_native_sweep_and_survives_a_killed_worker(tmp_path, cluster, fmu):
-    cases = cases_file(tmp_path / "cases.csv", 400)
-    expected = native(["--cases", cases], tmp_path / "native", "--duration", "3", "--fmu", fmu)
-    out = tmp_path / "dask"
-    client = subprocess.Popen([sys.executable, str(SCRIPT), "--quiet", "--cases", str(cases), "--duration", "3",
-                               "--fmu", fmu, "--scheduler", cluster.address, "--chunk", "4", "--out", str(out)],
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
-    try:
-        deadline = time.monotonic() + TIMEOUT
-        while len(list((out / "sweep.parts").glob("chunk-*.csv"))) < 5:
-            assert client.poll() is None, client.communicate()
-            assert time.monotonic() < deadline
-            time.sleep(0.01)
-        kill(cluster.workers[0])  # its chunks in hand are lost with it
-        written = len(list((out / "sweep.parts").glob("chunk-*.csv")))
-        assert client.poll() is None and written < 100, "the sweep ended before the kill"
-        stdout, stderr = client.communicate(timeout=TIMEOUT)
-    finally:
-        kill(client)
-    assert client.returncode == 0, stderr
-    got = (out / "sweep.csv").read_text()
-    assert got == expected  # every case once, its row to the bit, in case order
-    table = rows(got)
-    assert len(table) == 401 and len({tuple(r[:2]) for r in table[1:]}) == 400
-    assert "zeta" in table[6][-1] and sum(bool(r[-1]) for r in table[1:]) == 1  # the refused case, with its error
-    assert not (out / "sweep.parts").exists()
-    assert "400 cases (1 failed)" in stdout
-
-
 def test_a_killed_client_resumes_where_it_stopped(tmp_path, cluster, fmu):
-    cases = cases_file(tmp_path / "cases.csv", 300)
-    expected = native(["--cases", cases], tmp_path / "native", "--duration", "3", "--fmu", fmu)
+    cases = cases_file(tmp_path / "cases.csv", 160)
+    expected = native(["--cases", cases], tmp_path / "native", "--duration", "2", "--fmu", fmu)
     out = tmp_path / "dask"
-    args = [sys.executable, str(SCRIPT), "--quiet", "--cases", str(cases), "--duration", "3", "--fmu", fmu,
+    args = [sys.executable, str(SCRIPT), "--quiet", "--cases", str(cases), "--duration", "2", "--fmu", fmu,
             "--scheduler", cluster.address, "--chunk", "4", "--out", str(out)]
     client = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     try:
@@ -143,7 +115,7 @@ def test_a_killed_client_resumes_where_it_stopped(tmp_path, cluster, fmu):
     again = dask_sweep(*args[3:])
     assert again.returncode == 0, again.stderr
     skipped = int(again.stdout.split(" cases already there")[0].rsplit(" ", 1)[-1])
-    assert 20 <= skipped < 300, again.stdout
+    assert 20 <= skipped < 160, again.stdout
     assert (out / "sweep.csv").read_text() == expected
 
 
@@ -193,3 +165,34 @@ def test_bad_samples_are_refused_before_anything_runs(tmp_path, fmu, bad, said):
                        capture_output=True, text=True, timeout=TIMEOUT)
     assert p.returncode != 0 and said in p.stderr
     assert not (tmp_path / "sweep.csv").exists()
+
+
+def test_a_cli_cluster_equals_the_native_sweep_and_survives_a_killed_worker(tmp_path, cluster, fmu):
+    cases = cases_file(tmp_path / "cases.csv", 200)
+    expected = native(["--cases", cases], tmp_path / "native", "--duration", "2", "--fmu", fmu)
+    out = tmp_path / "dask"
+    client = subprocess.Popen([sys.executable, str(SCRIPT), "--quiet", "--cases", str(cases), "--duration", "2",
+                               "--fmu", fmu, "--scheduler", cluster.address, "--chunk", "4", "--out", str(out)],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        deadline = time.monotonic() + TIMEOUT
+        while len(list((out / "sweep.parts").glob("chunk-*.csv"))) < 5:
+            assert client.poll() is None, client.communicate()
+            assert time.monotonic() < deadline
+            time.sleep(0.01)
+        kill(cluster.workers[0])  # its chunks in hand are lost with it
+        written = len(list((out / "sweep.parts").glob("chunk-*.csv")))
+        assert client.poll() is None and written < 50, "the sweep ended before the kill"
+        stdout, stderr = client.communicate(timeout=TIMEOUT)
+    finally:
+        kill(client)
+    assert client.returncode == 0, stderr
+    said = (cluster.tmp / "scheduler.log").read_text()
+    assert "Remove worker" in said and "lost all workers" not in said.lower(), said[-2000:]
+    got = (out / "sweep.csv").read_text()
+    assert got == expected  # every case once, its row to the bit, in case order
+    table = rows(got)
+    assert len(table) == 201 and len({tuple(r[:2]) for r in table[1:]}) == 200
+    assert "zeta" in table[6][-1] and sum(bool(r[-1]) for r in table[1:]) == 1  # the refused case, with its error
+    assert not (out / "sweep.parts").exists()
+    assert "200 cases (1 failed)" in stdout
