@@ -66,7 +66,22 @@ fn axis(text: &str) -> Result<Vec<String>> {
 }
 
 fn read_csv(path: &Path) -> Result<Cases> {
-    let mut reader = csv::ReaderBuilder::new().trim(csv::Trim::All).from_path(path)?;
+    from_csv(std::fs::File::open(path)?)
+}
+
+impl Cases {
+    /// Cases from CSV text, as a `--cases` file is read.
+    pub fn parse_csv(text: &[u8]) -> Result<Cases> {
+        let cases = from_csv(text)?;
+        if cases.columns.is_empty() || cases.rows.is_empty() {
+            bail!("no cases");
+        }
+        Ok(cases)
+    }
+}
+
+fn from_csv(input: impl std::io::Read) -> Result<Cases> {
+    let mut reader = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(input);
     let columns: Vec<String> = reader.headers()?.iter().map(str::to_string).collect();
     let mut rows = Vec::new();
     for record in reader.records() {

@@ -50,6 +50,10 @@ pub struct SweepArgs {
     /// stdout) instead of DIR: no resume, no map. The Dask workers' chunk runner.
     #[arg(long, value_name = "FILE", hide = true)]
     pub rows_out: Option<PathBuf>,
+    /// Run chunks of cases read from stdin, their rows to stdout, until stdin ends (see `serve`): the
+    /// Dask workers' engine, one process for many tasks
+    #[arg(long, hide = true)]
+    pub serve: bool,
     /// Worker threads, each running its own FMU instance [default: all cores]
     #[arg(long)]
     pub jobs: Option<usize>,
@@ -99,18 +103,25 @@ fn read_cases(args: &SweepArgs, fmu: &Fmu) -> Result<Cases> {
             bail!("--dist {name}: {name} is not a Real parameter, so it cannot be drawn from a distribution");
         }
     }
-    // A misspelt column would fail every case: refuse it before any runs.
+    check_columns(&cases, fmu)?;
+    Ok(cases)
+}
+
+/// A misspelt column would fail every case: refuse it before any runs.
+fn check_columns(cases: &Cases, fmu: &Fmu) -> Result<()> {
     for name in &cases.columns {
         fmu.parameter(name).with_context(|| format!("case column {name:?}"))?;
     }
-    Ok(cases)
+    Ok(())
 }
 
 pub fn run(args: &SweepArgs) -> Result<()> {
     let fmu = args.run.open_fmu()?;
+    if args.serve {
+        return serve(args, &fmu);
+    }
     let cases = read_cases(args, &fmu)?;
-    let header: Vec<String> =
-        cases.columns.iter().cloned().chain(args.metrics.columns()).chain(["error".into()]).collect();
+    let header = header(&cases, &args.metrics);
     if let Some(path) = &args.cases_out {
         // The run's own options checked too, so that a client learns of a bad one before anything runs.
         args.run.setup(&args.beam, true)?;
@@ -121,7 +132,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
         return Ok(w.flush()?);
     }
     if let Some(path) = &args.rows_out {
-        return run_rows(args, &fmu, &cases, &header, path);
+        return run_rows(args, &fmu, &cases, path);
     }
     std::fs::create_dir_all(&args.out.out).with_context(|| format!("creating {}", args.out.out.display()))?;
     let path = args.out.out.join("sweep.csv");
@@ -169,8 +180,83 @@ pub fn run(args: &SweepArgs) -> Result<()> {
 
 /// Every case of `cases`, its rows in case order to `path`: what one Dask
 /// task runs. The rows are those `run` writes, from the same code.
-fn run_rows(args: &SweepArgs, fmu: &Fmu, cases: &Cases, header: &[String], path: &Path) -> Result<()> {
+fn run_rows(args: &SweepArgs, fmu: &Fmu, cases: &Cases, path: &Path) -> Result<()> {
     master::capture_messages();
+    let chunk = rows(args, fmu, cases, &pool(args)?)?;
+    let mut out: Box<dyn Write> = if path == Path::new("-") {
+        Box::new(std::io::stdout().lock())
+    } else {
+        Box::new(std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?)
+    };
+    out.write_all(&chunk.csv).and_then(|()| out.flush()).with_context(|| format!("writing {}", path.display()))?;
+    // One line for the client that sizes the chunks: the cases' own work against the process's wall time.
+    eprintln!(
+        "tailboom rows: {} cases ({} failed), work {:.6} s, wall {:.6} s",
+        cases.rows.len(),
+        chunk.failed,
+        chunk.work,
+        chunk.wall
+    );
+    Ok(())
+}
+
+/// `--serve`: chunk after chunk from stdin, each `chunk NBYTES` and then NBYTES of CSV cases (with their
+/// header); each answered on stdout by `rows NBYTES CASES FAILED WORK_S WALL_S` and NBYTES of sweep.csv
+/// (header and rows, in case order), or by `error NBYTES` and the message. Ends at the end of stdin. One
+/// process serves many Dask tasks: the FMU is opened once.
+fn serve(args: &SweepArgs, fmu: &Fmu) -> Result<()> {
+    master::capture_messages();
+    args.run.setup(&args.beam, true)?; // the options' errors now, not once per chunk
+    args.metrics.sn.curve()?;
+    let pool = pool(args)?;
+    let mut input = std::io::BufReader::new(std::io::stdin().lock());
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    let mut line = String::new();
+    loop {
+        line.clear();
+        if std::io::BufRead::read_line(&mut input, &mut line)? == 0 {
+            return Ok(());
+        }
+        let size = line.trim_end().strip_prefix("chunk ").and_then(|n| n.parse::<usize>().ok());
+        let size = size.with_context(|| format!("--serve: expected `chunk NBYTES`, read {line:?}"))?;
+        let mut text = vec![0; size];
+        std::io::Read::read_exact(&mut input, &mut text).context("--serve: a chunk cut short")?;
+        let reply = Cases::parse_csv(&text).context("a chunk's cases").and_then(|cases| {
+            check_columns(&cases, fmu)?;
+            Ok((cases.rows.len(), rows(args, fmu, &cases, &pool)?))
+        });
+        match reply {
+            Ok((n, chunk)) => {
+                let (failed, work, wall) = (chunk.failed, chunk.work, chunk.wall);
+                writeln!(out, "rows {} {n} {failed} {work:.6} {wall:.6}", chunk.csv.len())?;
+                out.write_all(&chunk.csv)?;
+            }
+            Err(e) => {
+                let message = format!("{e:#}");
+                writeln!(out, "error {}", message.len())?;
+                out.write_all(message.as_bytes())?;
+            }
+        }
+        out.flush()?;
+    }
+}
+
+fn pool(args: &SweepArgs) -> Result<rayon::ThreadPool> {
+    let threads = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    Ok(rayon::ThreadPoolBuilder::new().num_threads(threads.max(1)).build()?)
+}
+
+/// One chunk's part of sweep.csv.
+struct Chunk {
+    /// The header and the rows, in case order, as `run` writes them.
+    csv: Vec<u8>,
+    failed: usize,
+    /// Seconds: the cases' own work (FMU set-up, stepping, analysis), summed; the chunk's wall time.
+    work: f64,
+    wall: f64,
+}
+
+fn rows(args: &SweepArgs, fmu: &Fmu, cases: &Cases, pool: &rayon::ThreadPool) -> Result<Chunk> {
     let job = Job {
         fmu,
         base: args.run.setup(&args.beam, true)?,
@@ -179,28 +265,22 @@ fn run_rows(args: &SweepArgs, fmu: &Fmu, cases: &Cases, header: &[String], path:
         curve: args.metrics.sn.curve()?,
         spent: Mutex::new([Duration::ZERO; 3]),
     };
-    let threads = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads.max(1)).build()?;
     let started = Instant::now();
     let rows: Vec<(Vec<String>, bool)> =
         pool.install(|| (0..cases.rows.len()).into_par_iter().map(|k| job.row(k)).collect());
-    let wall = started.elapsed();
-    let out: Box<dyn Write> = if path == Path::new("-") {
-        Box::new(std::io::stdout().lock())
-    } else {
-        Box::new(std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?)
-    };
-    let mut w = csv::Writer::from_writer(std::io::BufWriter::new(out));
-    w.write_record(header)?;
+    let wall = started.elapsed().as_secs_f64();
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(header(cases, &args.metrics))?;
     for (row, _) in &rows {
         w.write_record(row)?;
     }
-    w.flush().with_context(|| format!("writing {}", path.display()))?;
-    let work: f64 = job.spent.lock().expect("timing lock").iter().map(Duration::as_secs_f64).sum();
-    let failed = rows.iter().filter(|(_, f)| *f).count();
-    // One line for the client that sizes the chunks: the cases' own work against the process's wall time.
-    eprintln!("tailboom rows: {} cases ({failed} failed), work {work:.6} s, wall {:.6} s", rows.len(), wall.as_secs_f64());
-    Ok(())
+    let csv = w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
+    let work = job.spent.lock().expect("timing lock").iter().map(Duration::as_secs_f64).sum();
+    Ok(Chunk { csv, failed: rows.iter().filter(|(_, f)| *f).count(), work, wall })
+}
+
+fn header(cases: &Cases, metrics: &MetricArgs) -> Vec<String> {
+    cases.columns.iter().cloned().chain(metrics.columns()).chain(["error".into()]).collect()
 }
 
 /// The cases as a CSV case file, the same for `--cases` of it.

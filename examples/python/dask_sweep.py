@@ -32,11 +32,9 @@ objects: cases stream from a file, and a resume keeps 8 bytes per finished case.
 import argparse
 import csv
 import hashlib
-import io
 import math
 import os
 import pathlib
-import re
 import shutil
 import subprocess
 import sys
@@ -49,7 +47,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 OVERHEAD_MOST = 0.04  # of a chunk's work, its fixed cost at most (under the 5 % asked for) ...
 OVERHEAD_LEAST = 0.01  # ... and at least: larger chunks gain nothing and balance worse
 DASK_TASK_COST = 0.002  # s per task that the worker and scheduler add outside the task (bench_sweep.sh)
-FIRST_CHUNK = 128  # cases per task before any has been measured
+FIRST_CHUNK = 32  # cases per task before any has been measured
 PARTS = "sweep.parts"
 
 
@@ -79,38 +77,73 @@ except ImportError:  # the module is importable without Dask, e.g. for its helpe
     WorkerPlugin = object
 
 
-class Payload(WorkerPlugin):
-    """The tailboom binary and the FMU, sent to every worker (those that join later too)."""
-    name = "tailboom-payload"
+class Engine(WorkerPlugin):
+    """TailBoom's engine on a worker: the tailboom binary and the FMU, sent to every worker (those that join
+    later too), and the `tailboom sweep --serve` processes that run its tasks' chunks, one per Dask thread
+    and kept between tasks (the FMU is opened once, not once per task)."""
 
-    def __init__(self, files):
-        self.files = files  # [(sha256, file name, bytes)]
+    def __init__(self, files, run_args, jobs):
+        self.files, self.run_args, self.jobs = files, list(run_args), jobs  # files: [(sha256, name, bytes)]
+        what = [d for d, _, _ in files] + self.run_args + [str(jobs)]
+        self.name = "tailboom-" + hashlib.sha256("\x1f".join(what).encode()).hexdigest()[:16]
 
     def setup(self, worker=None):
-        for digest, name, data in self.files:
-            cached(digest, name, data)
+        import threading
+        self.exe, self.fmu = [cached(d, n, data) for d, n, data in self.files]
+        self.files = None  # on disk now
+        self.idle, self.lock = [], threading.Lock()
+
+    def teardown(self, worker=None):
+        with self.lock:
+            idle, self.idle = self.idle, []
+        for p in idle:
+            p.stdin.close()
+            try:
+                p.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                p.kill()
+
+    def start(self):
+        cmd = [self.exe, "sweep", "--serve", "--fmu", self.fmu, "--jobs", str(self.jobs), *self.run_args]
+        return subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                stderr=tempfile.TemporaryFile(), cwd=tempfile.gettempdir())
+
+    def run(self, cases_text):
+        """(rows as CSV text with the header, cases, failed, s of the cases' work, s of tailboom's wall
+        time) of one chunk."""
+        with self.lock:
+            p = self.idle.pop() if self.idle else None
+        p = p if p is not None and p.poll() is None else self.start()
+        try:
+            data = cases_text.encode()
+            p.stdin.write(b"chunk %d\n" % len(data))
+            p.stdin.write(data)
+            p.stdin.flush()
+            head = p.stdout.readline().split()
+            body = p.stdout.read(int(head[1])) if len(head) > 1 else b""
+        except (OSError, ValueError):
+            head = []
+        if not head:  # it died: say why
+            p.kill()
+            p.wait()
+            p.stderr.seek(0)
+            said = p.stderr.read().decode(errors="replace").strip()
+            raise RuntimeError(f"tailboom sweep --serve ended ({p.returncode}): {said}")
+        with self.lock:
+            self.idle.append(p)
+        if head[0] == b"error":
+            raise ValueError(f"tailboom sweep refused a chunk: {body.decode()}")
+        return body.decode(), int(head[2]), int(head[3]), float(head[4]), float(head[5])
 
 
-WORK = re.compile(r"tailboom rows: (\d+) cases .*work ([\d.]+) s, wall ([\d.]+) s")
-
-
-def run_chunk(binary, fmu, cases_text, run_args, jobs):
-    """One task: `tailboom sweep --rows-out -` on a chunk of cases (CSV text with its header).
-    Returns (rows as CSV text with the header, cases, seconds of the cases' own work, seconds of the task)."""
+def run_chunk(engine, cases_text):
+    """One task: a chunk of cases (CSV text with its header) through the worker's engine.
+    Returns (rows as CSV text with the header, cases, failed, s of the cases' work, s of tailboom's wall
+    time, s of the task)."""
+    from distributed import get_worker
     started = time.perf_counter()
-    exe, model = cached(*binary), cached(*fmu)
-    with tempfile.TemporaryDirectory(prefix="tailboom-chunk-") as d:
-        cases = os.path.join(d, "cases.csv")
-        with open(cases, "w", newline="") as f:
-            f.write(cases_text)
-        cmd = [exe, "sweep", "--cases", cases, "--fmu", model, "--rows-out", "-", "--jobs", str(jobs), *run_args]
-        p = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
-    if p.returncode != 0:
-        raise RuntimeError(f"tailboom sweep on a chunk failed ({p.returncode}): {p.stderr.strip()}")
-    m = WORK.search(p.stderr)
-    if m is None:
-        raise RuntimeError(f"tailboom sweep did not report its work: {p.stderr.strip()}")
-    return p.stdout, int(m[1]), float(m[2]), time.perf_counter() - started
+    rows, n, failed, work, wall = get_worker().plugins[engine].run(cases_text)
+    return rows, n, failed, work, wall, time.perf_counter() - started
 
 
 # ---- on the client ----
@@ -177,14 +210,35 @@ def resolve_cases(a, source, run_args, out):
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         raise SystemExit(p.stderr.strip() or f"{cmd[0]} failed ({p.returncode})")
-    return target, next(csv.reader([p.stdout]))
+    return target, p.stdout
 
 
-def assemble(out, cases_path, header, width):
+def concatenate(out, parts):
+    """sweep.csv from the chunks of one sweep that ran whole: named by their first case, they are in
+    case order already."""
+    tmp = out / "sweep.csv.tmp"
+    rows = 0
+    with open(tmp, "wb") as w:
+        for k, part in enumerate(parts):
+            with open(part, "rb") as f:
+                head = f.readline()
+                if k == 0:
+                    w.write(head)
+                data = f.read()
+                rows += data.count(b"\n")
+                w.write(data)
+    os.replace(tmp, out / "sweep.csv")
+    shutil.rmtree(out / PARTS)
+    return rows
+
+
+def assemble(out, cases_path, header, width, whole):
     """sweep.csv from the old one and the chunks' files, in case order; rows of cases no longer in the
     case file stay, after the others (as `tailboom sweep` sorts)."""
     parts = sorted((out / PARTS).glob("chunk-*.csv"))
     old = [out / "sweep.csv"] if (out / "sweep.csv").exists() else []
+    if whole and not old and parts:
+        return concatenate(out, parts)
     done = Done(old + parts, header, width)
     lines = stream_cases(cases_path)
     next(lines)
@@ -285,7 +339,8 @@ def main(argv=None):
 
     out = pathlib.Path(a.out)
     (out / PARTS).mkdir(parents=True, exist_ok=True)
-    cases_path, header = resolve_cases(a, source, run_args, out)  # every error of the options, before any run
+    cases_path, header_line = resolve_cases(a, source, run_args, out)  # every error of the options, before any run
+    header = next(csv.reader([header_line]))
     with open(cases_path, newline="") as f:
         width = len(next(csv.reader(f)))
     old = [out / "sweep.csv"] if (out / "sweep.csv").exists() else []
@@ -308,6 +363,7 @@ def main(argv=None):
     client = Client(a.scheduler or cluster)
     startup = time.perf_counter() - t0
     failed = ran = 0
+    engine = None
     try:
         # The workers import this file by name (the plugin's class and the task live here).
         sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
@@ -317,9 +373,9 @@ def main(argv=None):
         for path, name in ((a.binary, "tailboom"), (a.fmu, "TailBoom.fmu")):
             data = pathlib.Path(path).read_bytes()
             files.append((hashlib.sha256(data).hexdigest(), name, data))
-        client.register_plugin(dask_sweep.Payload(files), name=dask_sweep.Payload.name)
-        binary, fmu = [(d, n) for d, n, _ in files]
-        del files
+        engine = dask_sweep.Engine(files, run_args, a.task_jobs)
+        client.register_plugin(engine, name=engine.name)
+        del files, engine.files
         client.wait_for_workers(1, timeout=60)
         started = time.perf_counter()
         shipped = started - t0 - startup
@@ -327,19 +383,21 @@ def main(argv=None):
         queue = as_completed()
         inflight = {}
         left = pending
-        chunks = 0
+        chunks = index = 0
         last_shown = 0.0
 
         def threads():
             return max(1, sum(client.nthreads().values()))
 
         def submit():
-            nonlocal left, chunks
+            nonlocal left, chunks, index
             n = sizer.next(left, threads())
-            text, count = [case_header], 0
+            text, count, first = [case_header], 0, None
             for line in lines:
+                index += 1
                 if resuming and done.contains(key(next(csv.reader([line])))):
                     continue
+                first = index - 1 if first is None else first
                 text.append(line)
                 count += 1
                 if count == n:
@@ -347,9 +405,8 @@ def main(argv=None):
             if count == 0:
                 return False
             left -= count
-            f = client.submit(dask_sweep.run_chunk, binary, fmu, "".join(text), run_args, a.task_jobs,
-                              pure=False)
-            inflight[f.key] = (time.perf_counter(), count)
+            f = client.submit(dask_sweep.run_chunk, engine.name, "".join(text), pure=False)
+            inflight[f.key] = (first, count)
             chunks += 1
             queue.add(f)
             return True
@@ -357,22 +414,22 @@ def main(argv=None):
         while len(inflight) < 2 * threads() and submit():
             pass
         for f in queue:
-            submitted, count = inflight.pop(f.key)
-            rows, n, work, task = f.result()  # a chunk that failed raises here; rows written so far stay
+            first, count = inflight.pop(f.key)
+            rows, n, bad, work, wall_, task = f.result()  # a chunk that failed raises here; rows written so far stay
             f.release()
             if n != count:
                 raise RuntimeError(f"a chunk of {count} cases came back with {n} rows")
-            reader = csv.reader(io.StringIO(rows))
-            got = next(reader)
-            if got != header:
-                raise RuntimeError(f"a chunk came back with the columns {got}, not {header}")
-            failed += sum(1 for r in reader if r and r[-1])
-            part = out / PARTS / f"chunk-{time.time_ns():020d}.csv"
+            if not rows.startswith(header_line):
+                raise RuntimeError(f"a chunk came back with other columns: {rows.partition(chr(10))[0]}")
+            failed += bad
+            # named by its first case: a sweep that ran whole is these files in name order
+            part = out / PARTS / f"chunk-{first:012d}-{time.time_ns()}.csv"
             tmp = part.with_suffix(".tmp")
             tmp.write_text(rows)
             os.replace(tmp, part)  # whole or not at all: a resume never sees half a chunk
             ran += n
-            sizer.measured(n, work, task)
+            # a task that started its worker's tailboom: that start-up is the worker's, once, not the task's
+            sizer.measured(n, work, task if task - wall_ < 0.02 else wall_ + 0.001)
             while len(inflight) < 2 * threads() and submit():
                 pass
             now = time.perf_counter()
@@ -386,18 +443,26 @@ def main(argv=None):
                 print(f"\r{line}   " if tty else line, end="\n" if not (tty and inflight) else "",
                       file=sys.stderr, flush=True)
         wall = time.perf_counter() - started
+        used = threads()
     finally:
+        if engine is not None:
+            try:
+                client.unregister_worker_plugin(engine.name)  # its tailboom processes end
+            except Exception:
+                pass
         client.close()
         if cluster is not None:
             cluster.close()
     t1 = time.perf_counter()
-    rows = assemble(out, cases_path, header, width)
+    rows = assemble(out, cases_path, header, width, whole=not resuming)
     assembled = time.perf_counter() - t1
     if ran:
-        overhead = (sizer.task - sizer.work) / sizer.work if sizer.work else math.nan
+        in_task = (sizer.task - sizer.work) / sizer.work if sizer.work else math.nan
+        overall = (used * wall - sizer.work) / sizer.work if sizer.work else math.nan
         print(f"{ran} cases ({failed} failed) in {wall:.2f} s on the cluster: {ran / wall:.1f} cases/s; "
-              f"{chunks} tasks, their overhead {100 * overhead:.1f} % of the work (starting tailboom, "
-              f"opening the FMU); {startup:.2f} s to start or reach the cluster, {shipped:.2f} s to ship the "
+              f"{chunks} tasks; overhead per task {100 * in_task:.1f} % of its work, all told "
+              f"{100 * overall:.1f} % ({used} threads x wall against the work); "
+              f"{startup:.2f} s to start or reach the cluster, {shipped:.2f} s to ship the "
               f"binary and the FMU, {assembled:.2f} s to write sweep.csv")
     else:
         print("nothing to run")
