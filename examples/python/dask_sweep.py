@@ -358,8 +358,8 @@ def main(argv=None):
 
     from dask.distributed import Client, LocalCluster, as_completed
     t0 = time.perf_counter()
-    cluster = None if a.scheduler else LocalCluster(n_workers=a.workers, threads_per_worker=1,
-                                                    processes=True, dashboard_address=None)
+    cluster = None if a.scheduler else LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
+                                                    scheduler_kwargs={"dashboard": False})
     client = Client(a.scheduler or cluster)
     startup = time.perf_counter() - t0
     failed = ran = 0
