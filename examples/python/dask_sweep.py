@@ -13,23 +13,25 @@ sends them the tailboom binary and the FMU once (a worker plugin; each worker
 keeps them in its temp dir, by content hash, for the next sweep too). The
 workers need the client's OS and C library, as the binary does.
 
-A task is `tailboom sweep --cases CHUNK --rows-out -`, the code of `tailboom
-sweep` and its metrics (the tailboom-analysis crate): the rows are
-`tailboom sweep`'s, to the bit. The cases come from the same binary
-(`--cases-out`), so --grid and --sample draw the same cases as there.
+Each task is a chunk of cases (CSV text) for `tailboom sweep --serve`, one
+process per worker thread that opens the FMU once and runs chunk after
+chunk: the code of `tailboom sweep` and its metrics (the tailboom-analysis
+crate), so the rows are `tailboom sweep`'s, to the bit. The cases come from
+the same binary (`--cases-out`), so --grid and --sample draw the same cases.
 
 Rows stream to disk as chunks finish (DIR/sweep.parts/, one file per chunk,
 written whole), and at the end become DIR/sweep.csv in case order. A worker
 that dies mid-chunk loses nothing: the scheduler runs its chunk elsewhere and
-the chunk's rows are written once, when it completes. Run it again with the
-same --out and it resumes: cases already in sweep.csv or sweep.parts/ are
-skipped, as `tailboom sweep` skips them. Chunks grow from the measured cost
-of a task (starting a process, opening the FMU, Dask's own share) so that it
-stays under 4 % of the chunk's work, and shrink towards the end so that the
-workers finish together. The client holds no per-case Python
-objects: cases stream from a file, and a resume keeps 8 bytes per finished case.
+the chunk's rows are written once, when its result arrives. Run it again with
+the same --out and it resumes: cases already in sweep.csv or sweep.parts/ are
+skipped, as `tailboom sweep` skips them. Chunk sizes follow the measured work
+per case and cost per task: at most 4 % overhead per chunk, and smaller
+chunks towards the end so that the workers finish together. The client holds
+no per-case Python objects: cases stream from a file, and a resume keeps 20
+bytes per finished case.
 """
 import argparse
+import array
 import csv
 import hashlib
 import math
@@ -174,7 +176,7 @@ class Done:
     """The rows already written: (fingerprint of the case, file, byte offset), as numpy arrays."""
 
     def __init__(self, files, header, width):
-        keys, where, offsets = [], [], []
+        keys, where, offsets = array.array("Q"), array.array("i"), array.array("q")  # 20 bytes a row
         for n, path in enumerate(files):
             found = header_of(path)
             if found != header:
@@ -185,9 +187,9 @@ class Done:
                 where.append(n)
                 offsets.append(at)
         self.files = list(files)
-        self.keys = np.array(keys, dtype=np.uint64)
-        self.where = np.array(where, dtype=np.int32)
-        self.offsets = np.array(offsets, dtype=np.int64)
+        self.keys = np.frombuffer(keys, dtype=np.uint64)
+        self.where = np.frombuffer(where, dtype=np.int32)
+        self.offsets = np.frombuffer(offsets, dtype=np.int64)
         self.sorted = np.sort(self.keys)
 
     def contains(self, k):
