@@ -65,9 +65,13 @@ on_dask local --workers 2 | tee "$work/local.txt"
 python3 - "$work/runs.txt" "$work/local.txt" <<'PY'
 import re, statistics, sys
 text, local = open(sys.argv[1]).read(), open(sys.argv[2]).read()
-native = statistics.median(float(m[1]) for m in re.finditer(r"on 2 threads: ([\d.]+) cases/s", text))
-sweep = statistics.median(float(m[1]) for m in re.finditer(r"on the cluster: ([\d.]+) cases/s", text))
-e2e = statistics.median(float(m[1]) for m in re.finditer(r"end to end .*: ([\d.]+) cases/s", text))
+natives = [float(m[1]) for m in re.finditer(r"on 2 threads: ([\d.]+) cases/s", text)]
+sweeps = [float(m[1]) for m in re.finditer(r"on the cluster: ([\d.]+) cases/s", text)]
+e2es = [float(m[1]) for m in re.finditer(r"end to end .*: ([\d.]+) cases/s", text)]
+native, sweep, e2e = map(statistics.median, (natives, sweeps, e2es))
+# each Dask run against the native run just before it: the drift of this VM cancels
+paired = statistics.median(d / n for d, n in zip(sweeps, natives))
+paired_e2e = statistics.median(d / n for d, n in zip(e2es, natives))
 lsweep = float(re.search(r"on the cluster: ([\d.]+) cases/s", local)[1])
 lstart = float(re.search(r"([\d.]+) s to start or reach the cluster", local)[1])
 le2e = float(re.search(r"end to end .*: ([\d.]+) cases/s", local)[1])
@@ -75,4 +79,6 @@ print(f"== median: tailboom sweep --jobs 2 {native:.0f} cases/s; Dask CLI cluste
       f"(x{sweep / native:.2f}), end to end {e2e:.0f} cases/s (x{e2e / native:.2f}); "
       f"LocalCluster {lsweep:.0f} cases/s (x{lsweep / native:.2f}), {lstart:.1f} s start-up, "
       f"end to end {le2e:.0f} cases/s (x{le2e / native:.2f})")
+print(f"== median of the paired ratios (each Dask run / the native run before it): sweep x{paired:.2f}, "
+      f"end to end x{paired_e2e:.2f}; native runs from {min(natives):.0f} to {max(natives):.0f} cases/s")
 PY

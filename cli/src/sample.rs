@@ -23,7 +23,8 @@ impl Dist {
     /// `normal(MEAN,SD)` or `uniform(LO,HI)`.
     pub fn parse(text: &str) -> Result<Dist> {
         let text = text.trim();
-        let (kind, rest) = text.split_once('(').with_context(|| format!("{text:?}: expected normal(MEAN,SD) or uniform(LO,HI)"))?;
+        let (kind, rest) =
+            text.split_once('(').with_context(|| format!("{text:?}: expected normal(MEAN,SD) or uniform(LO,HI)"))?;
         let Some(inner) = rest.trim_end().strip_suffix(')') else { bail!("{text:?}: missing the closing ')'") };
         let numbers: Vec<f64> = inner
             .split(',')
@@ -162,7 +163,16 @@ mod tests {
 
     #[test]
     fn malformed_distributions_are_refused() {
-        for bad in ["normal(1)", "normal(0,-1)", "normal(0,0)", "uniform(2,1)", "gauss(0,1)", "normal(0,1", "normal(a,1)", "normal 0 1"] {
+        for bad in [
+            "normal(1)",
+            "normal(0,-1)",
+            "normal(0,0)",
+            "uniform(2,1)",
+            "gauss(0,1)",
+            "normal(0,1",
+            "normal(a,1)",
+            "normal 0 1",
+        ] {
             assert!(Dist::parse(bad).is_err(), "{bad}");
         }
         assert_eq!(Dist::parse(" uniform( -1 , 2 ) ").unwrap(), Dist::Uniform { lo: -1.0, hi: 2.0 });

@@ -4,9 +4,9 @@
 
 use crate::cases::Cases;
 use crate::master::{self, Fmu, Setup};
-use crate::sample::{self, Sampling};
 use crate::metrics::{self, MetricArgs};
 use crate::progress::Progress;
+use crate::sample::{self, Sampling};
 use crate::simulate::RunArgs;
 use crate::{sweep_map, BeamArgs, OutArgs};
 use anyhow::{bail, Context, Result};
