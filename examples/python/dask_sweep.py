@@ -48,7 +48,7 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 OVERHEAD_MOST = 0.04  # of a chunk's work, its fixed cost at most (under the 5 % asked for) ...
 OVERHEAD_LEAST = 0.01  # ... and at least: larger chunks gain nothing and balance worse
-DASK_TASK_COST = 0.002  # s per task that the worker and scheduler add outside the task (bench_sweep.sh)
+DASK_TASK_COST = 0.008  # s per task: the CPU the scheduler and the worker spend on it, measured on a 2-core VM
 FIRST_CHUNK = 32  # cases per task before any has been measured
 PARTS = "sweep.parts"
 
@@ -112,10 +112,11 @@ class Engine(WorkerPlugin):
 
     def run(self, cases_text):
         """(rows as CSV text with the header, cases, failed, s of the cases' work, s of tailboom's wall
-        time) of one chunk."""
+        time, whether this chunk started a tailboom process) of one chunk."""
         with self.lock:
             p = self.idle.pop() if self.idle else None
-        p = p if p is not None and p.poll() is None else self.start()
+        fresh = p is None or p.poll() is not None
+        p = self.start() if fresh else p
         try:
             data = cases_text.encode()
             p.stdin.write(b"chunk %d\n" % len(data))
@@ -135,17 +136,17 @@ class Engine(WorkerPlugin):
             self.idle.append(p)
         if head[0] == b"error":
             raise ValueError(f"tailboom sweep refused a chunk: {body.decode()}")
-        return body.decode(), int(head[2]), int(head[3]), float(head[4]), float(head[5])
+        return body.decode(), int(head[2]), int(head[3]), float(head[4]), float(head[5]), fresh
 
 
 def run_chunk(engine, cases_text):
     """One task: a chunk of cases (CSV text with its header) through the worker's engine.
     Returns (rows as CSV text with the header, cases, failed, s of the cases' work, s of tailboom's wall
-    time, s of the task)."""
+    time, whether it started a tailboom process, s of the task)."""
     from distributed import get_worker
     started = time.perf_counter()
-    rows, n, failed, work, wall = get_worker().plugins[engine].run(cases_text)
-    return rows, n, failed, work, wall, time.perf_counter() - started
+    rows, n, failed, work, wall, fresh = get_worker().plugins[engine].run(cases_text)
+    return rows, n, failed, work, wall, fresh, time.perf_counter() - started
 
 
 # ---- on the client ----
@@ -274,7 +275,7 @@ def assemble(out, cases_path, header, width, whole):
 
 class Sizer:
     """Cases per task (guided self-scheduling): each task at least enough cases that its fixed cost
-    (starting tailboom, opening the FMU, Dask's share) is under OVERHEAD_MOST of its work; the rest spread
+    (the round trip to tailboom --serve, Dask's share) is under OVERHEAD_MOST of its work; the rest spread
     over two rounds of all threads, so that chunks shrink towards the end and the workers finish together;
     never so many that the fixed cost falls below OVERHEAD_LEAST, where a larger chunk gains nothing."""
 
@@ -284,10 +285,16 @@ class Sizer:
         self.overhead = None  # s per task beyond its cases' work
         self.work = self.task = 0.0
 
-    def measured(self, n, work, task):
+    def measured(self, n, work, wall, task, fresh):
+        """A chunk of n cases: s of its cases' work, of tailboom's wall time for it (the work and writing its
+        rows), of the task; fresh: it started its thread's tailboom process."""
         self.work += work
         self.task += task
-        per_case, overhead = work / max(n, 1), max(task - work, 0.0) + DASK_TASK_COST
+        # What a larger chunk saves: the cost of a task beyond tailboom's own time. Writing rows grows with
+        # the chunk; starting a process is once per worker thread, not per task.
+        if fresh:
+            return
+        per_case, overhead = work / max(n, 1), max(task - wall, 0.0) + DASK_TASK_COST
         a = 0.5 if self.per_case is not None else 1.0
         self.per_case = (1 - a) * (self.per_case or 0.0) + a * per_case
         self.overhead = (1 - a) * (self.overhead or 0.0) + a * overhead
@@ -417,7 +424,7 @@ def main(argv=None):
             pass
         for f in queue:
             first, count = inflight.pop(f.key)
-            rows, n, bad, work, wall_, task = f.result()  # a chunk that failed raises here; rows written so far stay
+            rows, n, bad, work, wall_, fresh, task = f.result()  # a chunk that failed raises here; rows written so far stay
             f.release()
             if n != count:
                 raise RuntimeError(f"a chunk of {count} cases came back with {n} rows")
@@ -430,8 +437,7 @@ def main(argv=None):
             tmp.write_text(rows)
             os.replace(tmp, part)  # whole or not at all: a resume never sees half a chunk
             ran += n
-            # a task that started its worker's tailboom: that start-up is the worker's, once, not the task's
-            sizer.measured(n, work, task if task - wall_ < 0.02 else wall_ + 0.001)
+            sizer.measured(n, work, wall_, task, fresh)
             while len(inflight) < 2 * threads() and submit():
                 pass
             now = time.perf_counter()
