@@ -107,7 +107,10 @@ class Engine(WorkerPlugin):
 
     def start(self):
         cmd = [self.exe, "sweep", "--serve", "--fmu", self.fmu, "--jobs", str(self.jobs), *self.run_args]
-        return subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+        # Dask's nanny sets MALLOC_TRIM_THRESHOLD_=65536 for its Python workers; glibc then hands memory back
+        # after every case, and tailboom runs 15-20 % slower. tailboom gets the default.
+        env = {k: v for k, v in os.environ.items() if k != "MALLOC_TRIM_THRESHOLD_"}
+        return subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env,
                                 stderr=tempfile.TemporaryFile(), cwd=tempfile.gettempdir())
 
     def run(self, cases_text):
