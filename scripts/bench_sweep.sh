@@ -53,6 +53,7 @@ on_dask() {  # on_dask DIR OPTIONS...: one fresh Dask sweep, timed end to end, c
   cmp -s "$dir/sweep.csv" "$work/native/sweep.csv" || { echo "bench: $dir/sweep.csv differs from the native one"; exit 1; }
 }
 
+echo "== load average before: $(cut -d' ' -f1-3 /proc/loadavg) (on $(nproc) cores: above 0.3 or so, others share this machine)"
 native >/dev/null
 echo "== warm-up: the first sweep ships the binary and the FMU to the workers"
 on_dask warm --scheduler "$address"
@@ -82,3 +83,4 @@ print(f"== median: tailboom sweep --jobs 2 {native:.0f} cases/s; Dask CLI cluste
 print(f"== median of the paired ratios (each Dask run / the native run before it): sweep x{paired:.2f}, "
       f"end to end x{paired_e2e:.2f}; native runs from {min(natives):.0f} to {max(natives):.0f} cases/s")
 PY
+echo "== load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -211,11 +211,15 @@ def stream_cases(path):
 
 def resolve_cases(a, source, run_args, out):
     """The cases as `tailboom sweep` reads or draws them, checked against the FMU; sweep.csv's header."""
-    target = out / PARTS / "cases.csv"
-    cmd = [a.binary, "sweep", *source, "--fmu", a.fmu, "--cases-out", str(target), *run_args]
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode != 0:
-        raise SystemExit(p.stderr.strip() or f"{cmd[0]} failed ({p.returncode})")
+    with tempfile.TemporaryDirectory(prefix="tailboom-cases-") as d:
+        drawn = os.path.join(d, "cases.csv")
+        cmd = [a.binary, "sweep", *source, "--fmu", a.fmu, "--cases-out", drawn, *run_args]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0:  # nothing written: a bad option leaves no DIR behind, as in `tailboom sweep`
+            raise SystemExit(p.stderr.strip() or f"{cmd[0]} failed ({p.returncode})")
+        (out / PARTS).mkdir(parents=True, exist_ok=True)
+        target = out / PARTS / "cases.csv"
+        shutil.move(drawn, target)
     return target, p.stdout
 
 
@@ -350,7 +354,6 @@ def main(argv=None):
             p.error(f"{path} not found: {what}")
 
     out = pathlib.Path(a.out)
-    (out / PARTS).mkdir(parents=True, exist_ok=True)
     cases_path, header_line = resolve_cases(a, source, run_args, out)  # every error of the options, before any run
     header = next(csv.reader([header_line]))
     with open(cases_path, newline="") as f:

@@ -98,10 +98,10 @@ def rows(text):
 
 
 def test_a_killed_client_resumes_where_it_stopped(tmp_path, cluster, fmu):
-    cases = cases_file(tmp_path / "cases.csv", 160)
-    expected = native(["--cases", cases], tmp_path / "native", "--duration", "2", "--fmu", fmu)
+    cases = cases_file(tmp_path / "cases.csv", 120)
+    expected = native(["--cases", cases], tmp_path / "native", "--duration", "1", "--fmu", fmu)
     out = tmp_path / "dask"
-    args = [sys.executable, str(SCRIPT), "--quiet", "--cases", str(cases), "--duration", "2", "--fmu", fmu,
+    args = [sys.executable, str(SCRIPT), "--quiet", "--cases", str(cases), "--duration", "1", "--fmu", fmu,
             "--scheduler", cluster.address, "--chunk", "4", "--out", str(out)]
     client = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     try:
@@ -115,7 +115,7 @@ def test_a_killed_client_resumes_where_it_stopped(tmp_path, cluster, fmu):
     again = dask_sweep(*args[3:])
     assert again.returncode == 0, again.stderr
     skipped = int(again.stdout.split(" cases already there")[0].rsplit(" ", 1)[-1])
-    assert 20 <= skipped < 160, again.stdout
+    assert 20 <= skipped < 120, again.stdout
     assert (out / "sweep.csv").read_text() == expected
 
 
@@ -159,8 +159,9 @@ def test_a_local_cluster_draws_and_runs_the_native_sample(tmp_path, fmu):
     (["--dist", "nModes=uniform(2,4)"], "not a Real parameter"),
 ])
 def test_bad_samples_are_refused_before_anything_runs(tmp_path, fmu, bad, said):
-    r = dask_sweep("--sample", "5", *bad, "--fmu", fmu, "--scheduler", "tcp://127.0.0.1:9", "--out", tmp_path)
+    r = dask_sweep("--sample", "5", *bad, "--fmu", fmu, "--scheduler", "tcp://127.0.0.1:9", "--out", tmp_path / "d")
     assert r.returncode != 0 and said in r.stderr, r.stderr
+    assert not (tmp_path / "d").exists()  # refused before anything ran or was written
     p = subprocess.run([str(CLI), "sweep", "--sample", "5", *bad, "--fmu", fmu, "--out", str(tmp_path)],
                        capture_output=True, text=True, timeout=TIMEOUT)
     assert p.returncode != 0 and said in p.stderr
@@ -168,10 +169,10 @@ def test_bad_samples_are_refused_before_anything_runs(tmp_path, fmu, bad, said):
 
 
 def test_a_cli_cluster_equals_the_native_sweep_and_survives_a_killed_worker(tmp_path, cluster, fmu):
-    cases = cases_file(tmp_path / "cases.csv", 200)
-    expected = native(["--cases", cases], tmp_path / "native", "--duration", "2", "--fmu", fmu)
+    cases = cases_file(tmp_path / "cases.csv", 160)
+    expected = native(["--cases", cases], tmp_path / "native", "--duration", "1", "--fmu", fmu)
     out = tmp_path / "dask"
-    client = subprocess.Popen([sys.executable, str(SCRIPT), "--quiet", "--cases", str(cases), "--duration", "2",
+    client = subprocess.Popen([sys.executable, str(SCRIPT), "--quiet", "--cases", str(cases), "--duration", "1",
                                "--fmu", fmu, "--scheduler", cluster.address, "--chunk", "4", "--out", str(out)],
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
@@ -182,7 +183,7 @@ def test_a_cli_cluster_equals_the_native_sweep_and_survives_a_killed_worker(tmp_
             time.sleep(0.01)
         kill(cluster.workers[0])  # its chunks in hand are lost with it
         written = len(list((out / "sweep.parts").glob("chunk-*.csv")))
-        assert client.poll() is None and written < 50, "the sweep ended before the kill"
+        assert client.poll() is None and written < 40, "the sweep ended before the kill"
         stdout, stderr = client.communicate(timeout=TIMEOUT)
     finally:
         kill(client)
@@ -192,7 +193,7 @@ def test_a_cli_cluster_equals_the_native_sweep_and_survives_a_killed_worker(tmp_
     got = (out / "sweep.csv").read_text()
     assert got == expected  # every case once, its row to the bit, in case order
     table = rows(got)
-    assert len(table) == 201 and len({tuple(r[:2]) for r in table[1:]}) == 200
+    assert len(table) == 161 and len({tuple(r[:2]) for r in table[1:]}) == 160
     assert "zeta" in table[6][-1] and sum(bool(r[-1]) for r in table[1:]) == 1  # the refused case, with its error
     assert not (out / "sweep.parts").exists()
-    assert "200 cases (1 failed)" in stdout
+    assert "160 cases (1 failed)" in stdout
