@@ -27,8 +27,12 @@ trap cleanup EXIT
 python3 -c "print('zeta'); [print(k * 1e-6) for k in range($cases)]" >"$work/cases.csv"
 
 start() {  # start NAME CMD...: in its own process group, so that cleanup ends it and what it started
-  setsid "${@:2}" >"$work/$1.log" 2>&1 &
+  # (job control, not setsid: a new session is a new autogroup, which the kernel would give its own
+  # share of a busy machine, and the Dask processes would outrun the native sweep unfairly)
+  set -m
+  "${@:2}" >"$work/$1.log" 2>&1 &
   pids+=($!)
+  set +m
 }
 start scheduler .venv/bin/dask scheduler --host 127.0.0.1 --port 0 --no-dashboard --scheduler-file "$work/scheduler.json"
 for _ in $(seq 100); do [ -s "$work/scheduler.json" ] && break; sleep 0.1; done
