@@ -115,3 +115,48 @@ fn a_bad_sample_is_an_error_before_anything_runs() {
     }
     std::fs::remove_dir_all(d).ok();
 }
+
+#[test]
+fn serve_answers_chunk_after_chunk_with_the_rows_of_sweep() {
+    use std::io::{BufRead, Read, Write};
+    let d = dir("serve");
+    let cases = "gamma,zeta\n-0.045,0.001\n-0.03,2\n-0.02914,0.003\n";
+    std::fs::write(d.join("cases.csv"), cases).unwrap();
+    let out = d.join("out");
+    tailboom(&[&["sweep", "--cases", s(&d.join("cases.csv")), "--out", s(&out)][..], &SHORT].concat());
+    let sweep = text(&out.join("sweep.csv"));
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_tailboom"))
+        .args([&["sweep", "--serve", "--jobs", "1"][..], &SHORT].concat())
+        .current_dir(root)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut input = child.stdin.take().unwrap();
+    let mut output = std::io::BufReader::new(child.stdout.take().unwrap());
+    let mut ask = |chunk: &str| {
+        write!(input, "chunk {}\n{chunk}", chunk.len()).unwrap();
+        input.flush().unwrap();
+        let mut head = String::new();
+        output.read_line(&mut head).unwrap();
+        let fields: Vec<String> = head.split_whitespace().map(String::from).collect();
+        let mut body = vec![0; fields[1].parse().unwrap()];
+        output.read_exact(&mut body).unwrap();
+        (fields, String::from_utf8(body).unwrap())
+    };
+    let (head, rows) = ask(cases);
+    assert_eq!((head[0].as_str(), head[2].as_str(), head[3].as_str()), ("rows", "3", "1"));
+    assert_eq!(rows, sweep);
+    // a misspelt column: an error for that chunk, and the process serves the next one
+    let (head, message) = ask("zetaa\n1\n");
+    assert_eq!(head[0], "error");
+    assert!(message.contains("zetaa"), "{message}");
+    let lines: Vec<&str> = sweep.lines().collect();
+    let (_, rows) = ask("gamma,zeta\n-0.02914,0.003\n");
+    assert_eq!(rows, format!("{}\n{}\n", lines[0], lines[3]));
+    drop(ask);
+    drop(input);
+    assert!(child.wait().unwrap().success(), "--serve ends cleanly at the end of its input");
+    std::fs::remove_dir_all(d).ok();
+}
