@@ -116,6 +116,8 @@ fn check_columns(cases: &Cases, fmu: &Fmu) -> Result<()> {
 }
 
 pub fn run(args: &SweepArgs) -> Result<()> {
+    // A --settle past the run would fail every case: refuse it before any runs.
+    args.metrics.check(args.run.duration)?;
     let fmu = args.run.open_fmu()?;
     if args.serve {
         return serve(args, &fmu);

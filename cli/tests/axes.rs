@@ -162,6 +162,11 @@ fn settle_measures_the_settled_part_of_the_csv() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(!out.status.success() && err.contains("--settle") && err.contains("before the end"), "{bad}: {err}");
         assert!(!d.join("bad").exists());
+        let grid = ["sweep", "--grid", "zeta=0.01,0.02", "--duration", "2", "--settle", bad];
+        let out = run(&[&grid[..], &["--out", s(&d.join("bad-sweep"))]].concat());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && err.contains("--settle"), "sweep --settle {bad}: {err}");
+        assert!(!d.join("bad-sweep").exists(), "refused before anything runs");
     }
     std::fs::remove_dir_all(d).ok();
 }
