@@ -59,7 +59,9 @@ enum Command {
     ///
     /// A row holds the case's columns, then peak_tip_w [m], peak_root_strain, beat_period [s] (empty
     /// where there is none), dominant_frequency [Hz], rotor_margin, margin_mode, margin_order,
-    /// damage_per_hour, life_hours [h] and error (empty where the case ran). Also draws
+    /// damage_per_hour, life_hours [h]; the peaks and peak-to-peaks of every axis (peak_tip_v,
+    /// peak_tip_phi, peak_root_strain_lat, peak_root_strain_max, peak_root_tau, p2p_…),
+    /// governing_strain and fatigue_output; and error (empty where the case ran). Also draws
     /// DIR/sweep_map.png. Cases already in DIR/sweep.csv are skipped. The cases come from --cases,
     /// --grid, or --sample N with --dist NAME=normal(MEAN,SD) / NAME=uniform(LO,HI) (seeded, --lhs).
     Sweep(sweep::SweepArgs),
