@@ -37,46 +37,24 @@ pub struct Model {
     pub(super) token: OnceLock<String>,
 }
 
-pub static TAIL_BOOM: Model = Model {
-    identifier: "TailBoom",
-    name: "TailBoom",
-    description: "Helicopter tail-boom vibrations: modal Euler-Bernoulli beam in vertical and lateral bending \
-                  and in torsion (Batrakov et al. 2017, with taper, concentrated masses, a flexible root and a \
-                  moving fuselage), exact modal integration",
-    build: variables::tail_boom,
-    starts: Vec::new(),
-    table: OnceLock::new(),
-    base: BoomConfig::default,
-    has_inputs: true,
-    model_exchange: true,
-    xml: OnceLock::new(),
-    guid: OnceLock::new(),
-    arrays: OnceLock::new(),
-    outputs: OnceLock::new(),
-    inputs: OnceLock::new(),
-    xml3: OnceLock::new(),
-    token: OnceLock::new(),
-};
+pub static TAIL_BOOM: Model = Model::new(
+    "TailBoom",
+    "Helicopter tail-boom vibrations: modal Euler-Bernoulli beam in vertical and lateral bending \
+     and in torsion (Batrakov et al. 2017, with taper, concentrated masses, a flexible root and a \
+     moving fuselage), exact modal integration",
+    variables::tail_boom,
+    BoomConfig::default,
+    (true, true),
+);
 
-pub static ROTOR_LOAD: Model = Model {
-    identifier: "RotorLoad",
-    name: "RotorLoad",
-    description: "The main-rotor load on a helicopter tail boom of Batrakov et al. (2017), eq. (2): \
-                  total and per-strip vertical load for TailBoom's inputs, and the tail rotor's thrust and torque",
-    build: variables::rotor_load,
-    starts: Vec::new(),
-    table: OnceLock::new(),
-    base: rotor_base,
-    has_inputs: false,
-    model_exchange: false,
-    xml: OnceLock::new(),
-    guid: OnceLock::new(),
-    arrays: OnceLock::new(),
-    outputs: OnceLock::new(),
-    inputs: OnceLock::new(),
-    xml3: OnceLock::new(),
-    token: OnceLock::new(),
-};
+pub static ROTOR_LOAD: Model = Model::new(
+    "RotorLoad",
+    "The main-rotor load on a helicopter tail boom of Batrakov et al. (2017), eq. (2): \
+     total and per-strip vertical load for TailBoom's inputs, and the tail rotor's thrust and torque",
+    variables::rotor_load,
+    rotor_base,
+    (false, false),
+);
 
 /// Both models, for GUID dispatch and packing.
 pub const MODELS: [&Model; 2] = [&TAIL_BOOM, &ROTOR_LOAD];
@@ -129,18 +107,25 @@ impl Model {
         Ok(Model { name: leak(name), description: leak(description), starts, ..self.blank() })
     }
 
-    /// A copy of this model's definition with nothing computed yet.
-    fn blank(&self) -> Model {
+    /// A model of its own name, with nothing computed yet. `(has_inputs,
+    /// model_exchange)`: whether it has inputs, and serves Model Exchange.
+    const fn new(
+        identifier: &'static str,
+        description: &'static str,
+        build: fn() -> Vec<Variable>,
+        base: fn() -> BoomConfig,
+        (has_inputs, model_exchange): (bool, bool),
+    ) -> Model {
         Model {
-            identifier: self.identifier,
-            name: self.name,
-            description: self.description,
-            build: self.build,
-            starts: self.starts.clone(),
+            identifier,
+            name: identifier,
+            description,
+            build,
+            starts: Vec::new(),
             table: OnceLock::new(),
-            base: self.base,
-            has_inputs: self.has_inputs,
-            model_exchange: self.model_exchange,
+            base,
+            has_inputs,
+            model_exchange,
             xml: OnceLock::new(),
             guid: OnceLock::new(),
             arrays: OnceLock::new(),
@@ -149,6 +134,14 @@ impl Model {
             xml3: OnceLock::new(),
             token: OnceLock::new(),
         }
+    }
+
+    /// A copy of this model's definition with nothing computed yet.
+    fn blank(&self) -> Model {
+        let flags = (self.has_inputs, self.model_exchange);
+        let mut model = Model::new(self.identifier, self.description, self.build, self.base, flags);
+        (model.name, model.starts) = (self.name, self.starts.clone());
+        model
     }
 
     /// The start values this model sets apart from its base's.
