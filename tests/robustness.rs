@@ -578,6 +578,53 @@ fn instantiate_probes(p: &mut Vec<Probe>) {
         )?;
         logged("wrong-guid", &["fmi2Instantiate", "fmuGUID", bad])
     }));
+    // A packed variant's resources/defaults.json, hostile: each refused by name, nothing crashes.
+    let deep = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
+    let files: [(&str, Vec<u8>, &str); 7] = [
+        ("garbage", vec![0xff, 0xfe, 0x00, 0x80], "defaults.json"),
+        ("empty", Vec::new(), "defaults.json"),
+        ("deep", deep.into_bytes(), "defaults.json"),
+        ("huge-number", br#"{"format": "tailboom-defaults", "version": 1e999}"#.to_vec(), "defaults.json"),
+        ("other-version", br#"{"format": "tailboom-defaults", "version": 7, "model": "TailBoom", "name": "x", "description": "", "start": {}}"#.to_vec(), "version 7"),
+        ("bad-start", br#"{"format": "tailboom-defaults", "version": 1, "model": "TailBoom", "name": "x", "description": "", "start": {"L": -4.0}}"#.to_vec(), "L"),
+        ("unknown-model", br#"{"format": "tailboom-defaults", "version": 1, "model": "Rotor", "name": "x", "description": "", "start": {}}"#.to_vec(), "model \"Rotor\""),
+    ];
+    for (case, bytes, needle) in files {
+        p.push(probe(format!("instantiate/defaults/{case}"), move |ctx| {
+            let dir = std::env::temp_dir().join(format!("tailboom-defaults-{case}-{}", std::process::id()));
+            std::fs::create_dir_all(&dir).unwrap();
+            std::fs::write(dir.join("defaults.json"), &bytes).unwrap();
+            let uri = CString::new(format!("file://{}", dir.display())).unwrap();
+            let name = CString::new(format!("defaults-{case}")).unwrap();
+            let guid = c"{12345678-9abc-def0-1234-56789abcdef0}";
+            let c = unsafe {
+                (ctx.api.fmi2Instantiate)(name.as_ptr(), 1, guid.as_ptr(), uri.as_ptr(), ctx.callbacks(), 0, 0)
+            };
+            let _ = std::fs::remove_dir_all(&dir);
+            check(c.is_null(), "a broken defaults file accepted")?;
+            logged(name.to_str().unwrap(), &["fmi2Instantiate", needle])
+        }));
+    }
+    for (case, uri) in
+        [("remote-host", "file://server/share/x"), ("bad-percent", "file:///%ff%fe"), ("not-a-uri", "resources")]
+    {
+        p.push(probe(format!("instantiate/resource-uri/{case}"), move |ctx| {
+            let (uri, name) = (CString::new(uri).unwrap(), CString::new(format!("uri-{case}")).unwrap());
+            let guid = c"{12345678-9abc-def0-1234-56789abcdef0}";
+            let c = unsafe {
+                (ctx.api.fmi2Instantiate)(name.as_ptr(), 1, guid.as_ptr(), uri.as_ptr(), ctx.callbacks(), 0, 0)
+            };
+            check(c.is_null(), "a wrong GUID accepted")?;
+            logged(name.to_str().unwrap(), &["fmi2Instantiate", "does not match"])?;
+            // and the true GUID still instantiates, whatever the URI
+            let c = unsafe {
+                (ctx.api.fmi2Instantiate)(name.as_ptr(), 1, ctx.guid.as_ptr(), uri.as_ptr(), ctx.callbacks(), 0, 0)
+            };
+            check(!c.is_null(), "the FMU's own GUID refused")?;
+            unsafe { (ctx.api.fmi2FreeInstance)(c) };
+            Ok(())
+        }));
+    }
     p.push(probe("instantiate/null-guid", |ctx| {
         check(ctx.instantiate(c"null-guid".as_ptr(), 1, null(), ctx.callbacks()).is_null(), "NULL GUID accepted")?;
         logged("null-guid", &["fmi2Instantiate", "fmuGUID is NULL"])
