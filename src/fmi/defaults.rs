@@ -92,10 +92,15 @@ pub fn variant_in(dir: &Path) -> Result<Option<&'static Model>, String> {
     Ok(Some(model))
 }
 
-/// The model whose identity `key` (the GUID, or the FMI 3.0 token) is `id`:
-/// one of this library's, or the variant in `resources`. The error lists
-/// what it could have been.
-pub fn find(id: &str, resources: Option<&Path>, key: fn(&Model) -> &str) -> Result<&'static Model, String> {
+/// The model whose identity `key` (the GUID, or the FMI 3.0 token, called
+/// `what` in messages) is `id`: one of this library's, or the variant in
+/// `resources`. The error names a broken defaults file, or lists what `id`
+/// could have been.
+pub fn find(
+    (what, id): (&str, &str),
+    resources: Option<&Path>,
+    key: fn(&Model) -> &str,
+) -> Result<&'static Model, String> {
     if let Some(model) = MODELS.into_iter().find(|m| key(m) == id) {
         return Ok(model);
     }
@@ -104,7 +109,7 @@ pub fn find(id: &str, resources: Option<&Path>, key: fn(&Model) -> &str) -> Resu
         Some(model) if key(model) == id => Ok(model),
         _ => {
             let known = MODELS.into_iter().chain(variant).map(|m| format!("{} {}", m.name, key(m)));
-            Err(format!("{id} does not match this FMU ({})", known.collect::<Vec<_>>().join(", ")))
+            Err(format!("{what} {id} does not match this FMU ({})", known.collect::<Vec<_>>().join(", ")))
         }
     }
 }

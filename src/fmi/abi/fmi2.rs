@@ -90,7 +90,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let resources = (!resource_location.is_null())
             .then(|| unsafe { CStr::from_ptr(resource_location) }.to_string_lossy().into_owned())
             .and_then(|uri| defaults::folder_of_uri(&uri));
-        let model = given.as_deref().map(|g| defaults::find(g, resources.as_deref(), Model::guid));
+        let model = given.as_deref().map(|g| defaults::find(("fmuGUID", g), resources.as_deref(), Model::guid));
         let model_or_default = model.as_ref().and_then(|m| m.as_ref().ok()).copied().unwrap_or(&TAIL_BOOM);
         let interface = if fmu_type == MODEL_EXCHANGE { Interface::ModelExchange } else { Interface::CoSimulation };
         let inst =
@@ -105,7 +105,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         } else if fmu_type != CO_SIMULATION && fmu_type != MODEL_EXCHANGE {
             Some(format!("fmuType {fmu_type}: neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"))
         } else if let Some(Err(why)) = &model {
-            Some(format!("fmuGUID {why}"))
+            Some(why.clone())
         } else {
             given.is_none().then(|| "fmuGUID is NULL".to_string())
         };

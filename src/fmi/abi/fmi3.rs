@@ -72,7 +72,8 @@ unsafe fn instantiate(
             }
         });
         let resources = resources.map(std::path::PathBuf::from);
-        let model = given.as_deref().map(|g| defaults::find(g, resources.as_deref(), Model::token));
+        let model =
+            given.as_deref().map(|g| defaults::find(("instantiationToken", g), resources.as_deref(), Model::token));
         let model_or_default = model.as_ref().and_then(|m| m.as_ref().ok()).copied().unwrap_or(MODELS[0]);
         let inst =
             Instance::new(name.clone().unwrap_or_default(), model_or_default, (interface, V), sink, logging_on != 0);
@@ -81,7 +82,7 @@ unsafe fn instantiate(
         } else if given.is_none() {
             Some("instantiationToken is NULL".to_string())
         } else if let Some(Err(why)) = &model {
-            Some(format!("instantiationToken {why}"))
+            Some(why.clone())
         } else if interface == Interface::ModelExchange && !model_or_default.model_exchange {
             Some(format!("{} is a Co-Simulation FMU only", model_or_default.identifier))
         } else {
