@@ -95,15 +95,16 @@ fn the_summary_and_the_fatigue_default_read_the_csv() {
         assert!(close(scale * metric(&m, &format!("p2p_{stem}")), peak_to_peak(&x), 1e-12), "p2p_{stem}");
     }
     // The tail rotor's 2 kN bends the boom sideways: the lateral strain dwarfs the vertical one.
-    assert!(peak(&column(&header, &rows, "root_strain_lat_ue")) > 10.0 * peak(&column(&header, &rows, "root_strain_ue")));
+    assert!(
+        peak(&column(&header, &rows, "root_strain_lat_ue")) > 10.0 * peak(&column(&header, &rows, "root_strain_ue"))
+    );
     let governing = text.lines().find(|l| l.trim_start().starts_with("governing strain")).expect(&text);
     assert_eq!(governing.split_whitespace().nth(2), Some("root.strain_max"), "{governing}");
     let said = text.lines().find(|l| l.starts_with("fatigue output:")).expect(&text);
     assert!(said.contains("root.strain_max") && said.contains("governing"), "{said}");
     assert!(text.contains("Fatigue of root.strain_max:"), "{text}");
-    let named: Vec<&str> = ["governing_strain", "fatigue_output"]
-        .map(|c| m.iter().find(|(n, _)| n == c).unwrap().1.as_str())
-        .to_vec();
+    let named: Vec<&str> =
+        ["governing_strain", "fatigue_output"].map(|c| m.iter().find(|(n, _)| n == c).unwrap().1.as_str()).to_vec();
     assert_eq!(named, ["root.strain_max", "root.strain_max"]);
     // The damage is that of the CSV's column, counted by `tailboom fatigue`.
     let printed_damage = after(&text, "damage per flight hour");
@@ -117,7 +118,9 @@ fn the_summary_and_the_fatigue_default_read_the_csv() {
     // --fatigue-output still chooses another
     let e = dir("axes-vertical");
     let text = tailboom(&[&TAIL_ROTOR[..], &["--fatigue", "--fatigue-output", "root.strain", "--out", s(&e)]].concat());
-    assert!(text.contains("Fatigue of root.strain:") && text.contains("fatigue output: root.strain (--fatigue-output)"));
+    assert!(
+        text.contains("Fatigue of root.strain:") && text.contains("fatigue output: root.strain (--fatigue-output)")
+    );
     assert!(close(after(&text, "damage per flight hour"), vertical, 2e-6));
     assert_eq!(metrics(&e).last().unwrap().1, "root.strain");
     std::fs::remove_dir_all(d).ok();
