@@ -13,7 +13,6 @@ defaults=()
 for file in compatibility/*/defaults.json; do defaults+=(--defaults "$file"); done
 cargo run --release -p fmu-build -- "${defaults[@]}"
 cargo build --release --example cross_check
-.venv/bin/python -c "import scipy" 2>/dev/null || .venv/bin/pip install -q -r tests/python/requirements.txt
 if [ "${1:-}" = "--update-references" ]; then
   .venv/bin/python scripts/compatibility.py --update-references
 fi

@@ -18,9 +18,10 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 if [ "${1:-}" = "--python" ]; then
-  # an older .venv may lack a later requirement: rainflow, distributed, matplotlib (the examples' plots)
+  # an older .venv may lack a later requirement: rainflow, distributed, matplotlib (the examples' plots),
+  # scipy (fmpy's cross-check validation)
   if [ ! -x .venv/bin/python ] \
-    || ! .venv/bin/python -c "import fmpy, libcosimpy, pytest, rainflow, distributed, matplotlib" 2>/dev/null; then
+    || ! .venv/bin/python -c "import fmpy, libcosimpy, pytest, rainflow, distributed, matplotlib, scipy" 2>/dev/null; then
     echo "setup: creating .venv with the pinned Python masters"
     python3 -m venv .venv
     .venv/bin/pip install -q --upgrade pip

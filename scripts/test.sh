@@ -18,8 +18,6 @@ cargo build --release --example physics_trace
 
 echo "== tailboom CLI in release (the fatigue peer and Dask tests drive it)"
 cargo build --release -p tailboom-cli
-# an older .venv may predate the fatigue and Dask test dependencies
-.venv/bin/python -c "import rainflow, distributed, scipy" 2>/dev/null || .venv/bin/pip install -q -r tests/python/requirements.txt
 
 echo "== compatibility information: target/compatibility in the FMI Cross-Check layout"
 scripts/compatibility.sh
