@@ -37,7 +37,7 @@ fn main() -> Result<()> {
     let outputs: Vec<&str> = outputs.split(',').collect();
     let rows = match mode.as_str() {
         "reference" => {
-            let mut reference = Reference::new(Path::new(source), &inputs.names, &outputs, span.0)?;
+            let mut reference = Reference::new(Path::new(source), &inputs, &outputs, span.0)?;
             run(&mut reference, outputs.len(), &inputs, span)
         }
         "fmi" => run_fmu(Path::new(source), &inputs, &outputs, span),
@@ -121,26 +121,27 @@ struct Reference {
 }
 
 impl Reference {
-    fn new(defaults: &Path, inputs: &[String], outputs: &[&str], start: f64) -> Result<Reference> {
+    fn new(defaults: &Path, inputs: &Signals, outputs: &[&str], start: f64) -> Result<Reference> {
         let model: &'static Model = match MODELS.into_iter().find(|m| Path::new(m.identifier) == defaults) {
             Some(model) => model,
             None => {
                 let text =
                     std::fs::read_to_string(defaults).with_context(|| format!("reading {}", defaults.display()))?;
-                let defaults: Defaults =
-                    serde_json::from_str(&text).with_context(|| format!("{}", defaults.display()))?;
-                Box::leak(Box::new(defaults.variant().map_err(anyhow::Error::msg)?))
+                let model = Defaults::variant_of(&text).map_err(|e| anyhow::anyhow!("{}: {e}", defaults.display()))?;
+                Box::leak(Box::new(model))
             }
         };
         let sink = Box::new(|_, _: &str, message: &str| eprintln!("{message}"));
         let mut inst = Instance::new("reference".into(), model, (Interface::CoSimulation, Version::Fmi2), sink, false);
         let vr = |name: &str| model.by_name(name).map(|v| v.vr).with_context(|| format!("no variable {name}"));
-        let inputs = inputs.iter().map(|n| vr(n)).collect::<Result<_>>()?;
+        let vrs: Vec<u32> = inputs.names.iter().map(|n| vr(n)).collect::<Result<_>>()?;
         let outputs = outputs.iter().map(|n| vr(n)).collect::<Result<_>>()?;
         let refused = |r: tailboom::fmi::instance::Refusal| anyhow::anyhow!("{}", r.message);
         inst.setup_experiment(start, None).map_err(refused)?;
         inst.enter_initialization_mode().map_err(refused)?;
+        inst.set_reals(&vrs, &inputs.at(start)).map_err(refused)?; // a static or periodic start is theirs
         inst.exit_initialization_mode().map_err(refused)?;
+        let inputs = vrs;
         Ok(Reference { inst, inputs, outputs })
     }
 }
@@ -173,6 +174,7 @@ fn run_fmu(fmu: &Path, inputs: &Signals, outputs: &[&str], span: (f64, f64, f64)
         let (ins, outs) = (names(&inputs.names, vr)?, names(outputs, vr)?);
         let mut inst = import.instantiate_cs("cross-check", false, true, false, false, &[])?;
         inst.enter_initialization_mode(None, start, None)?;
+        inst.set_float64(&ins, &inputs.at(start))?;
         inst.exit_initialization_mode()?;
         run(&mut Fmi3 { inst, ins, outs }, outputs.len(), inputs, span)
     } else {
@@ -184,6 +186,7 @@ fn run_fmu(fmu: &Path, inputs: &Signals, outputs: &[&str], span: (f64, f64, f64)
         let mut inst = import.instantiate_cs("cross-check", false, true)?;
         inst.setup_experiment(None, start, None)?;
         inst.enter_initialization_mode()?;
+        inst.set_real(&ins, &inputs.at(start))?;
         inst.exit_initialization_mode()?;
         run(&mut Fmi2 { inst, ins, outs }, outputs.len(), inputs, span)
     }

@@ -93,7 +93,7 @@ def run_fmpy(fmu, model, interface, out):
     write_csv(str(out), result)
     return (f"fmpy.simulate_fmu({fmu.name!r}, fmi_type={'CoSimulation' if interface == 'cs' else 'ModelExchange'!r}, "
             f"solver='CVode', relative_tolerance={opts['RelTol']}, output_interval={opts['StepSize']}, "
-            f"input=<{model}_in.csv>)")
+            f"input={f'<{model}_in.csv>' if inputs else None})")
 
 
 def run_libcosim(fmu, model, interface, out):

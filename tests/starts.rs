@@ -177,12 +177,12 @@ fn the_built_in_tail_rotor_is_its_thrust_and_torque_at_the_tip() {
         exact.step(h);
         fed.step(h);
         for (i, plane) in [Plane::Lateral, Plane::Torsion].into_iter().enumerate() {
-            let (a, b) = (exact.family(plane).root_loads().moment, fed.family(plane).root_loads().moment);
-            let (a, b) = if plane == Plane::Torsion {
-                (exact.family(plane).root_loads().shear, fed.family(plane).root_loads().shear)
-            } else {
-                (a, b)
+            // the lateral root moment; in torsion the root torque (the family's "shear")
+            let load = |sim: &Simulation| match plane {
+                Plane::Torsion => sim.family(plane).root_loads().shear,
+                _ => sim.family(plane).root_loads().moment,
             };
+            let (a, b) = (load(&exact), load(&fed));
             worst[i] = worst[i].max((a - b).abs());
             peak[i] = peak[i].max(a.abs());
         }

@@ -123,16 +123,22 @@ impl Fmu {
         let mut inst = self.import.instantiate_cs(name, false, false).context("instantiating")?;
         inst.setup_experiment(None, 0.0, None).context("fmi2SetupExperiment")?;
         self.set_parameters(&mut inst, setup)?;
+        let inputs = match loads {
+            Some(h) => h.columns().iter().map(|c| self.vr(c)).collect::<Result<Vec<_>>>()?,
+            None => Vec::new(),
+        };
+        let mut values = vec![0.0; inputs.len()];
         inst.enter_initialization_mode().context("fmi2EnterInitializationMode")?;
+        if let Some(h) = loads {
+            // the loads at t = 0 before initialization ends: a static or periodic start is theirs
+            h.sample(0.0, &mut values);
+            inst.set_real(&inputs, &values).context("setting the load inputs at t = 0")?;
+        }
         inst.exit_initialization_mode().context("fmi2ExitInitializationMode (parameters rejected?)")?;
         let n_modes = self.get_integer(&mut inst, "nModes")?.max(0) as usize;
         let rotor_f = self.get_real(&mut inst, "rotor.f")?;
         let blades = self.get_integer(&mut inst, "rotor.N")?;
 
-        let inputs = match loads {
-            Some(h) => h.columns().iter().map(|c| self.vr(c)).collect::<Result<Vec<_>>>()?,
-            None => Vec::new(),
-        };
         let outputs = OUTPUTS.iter().copied().chain(setup.record.iter().map(String::as_str));
         let outputs = outputs.map(|n| self.vr(n)).collect::<Result<Vec<_>>>()?;
         let derived = std::iter::once("NomegaBar".to_string()).chain((1..=n_modes).map(|n| format!("f[{n}]")));
@@ -144,7 +150,6 @@ impl Fmu {
         let mut trace = Trace::with_capacity(setup, steps + 1, derived[0], derived[1..].to_vec());
         (trace.rotor_f, trace.blades) = (rotor_f, blades);
         trace.initialization = instantiated.elapsed();
-        let mut values = vec![0.0; inputs.len()];
         let mut out = vec![0.0; outputs.len()];
         let mut feed = |inst: &mut InstanceCS, t: f64| -> Result<()> {
             if let Some(h) = loads {

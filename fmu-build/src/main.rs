@@ -115,14 +115,22 @@ fn main() -> Result<()> {
 /// The variants the `--defaults FILE` arguments describe, with each file's text.
 fn variants() -> Result<Vec<(Model, String)>> {
     let args: Vec<String> = std::env::args().collect();
+    if args.last().is_some_and(|a| a == "--defaults") {
+        bail!("--defaults needs a FILE.json");
+    }
     let files = args.windows(2).filter(|w| w[0] == "--defaults").map(|w| PathBuf::from(&w[1]));
     let read = |path: PathBuf| -> Result<(Model, String)> {
         let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
-        let defaults: Defaults = serde_json::from_str(&text).with_context(|| format!("{}", path.display()))?;
-        let model = defaults.variant().map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+        let model = Defaults::variant_of(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
         Ok((model, text))
     };
-    files.map(read).collect()
+    let variants: Vec<(Model, String)> = files.map(read).collect::<Result<_>>()?;
+    for (k, (model, _)) in variants.iter().enumerate() {
+        if variants[..k].iter().any(|(m, _)| m.name == model.name) {
+            bail!("two --defaults files name a variant {}: each needs a name of its own", model.name);
+        }
+    }
+    Ok(variants)
 }
 
 /// Where a model's description is committed, relative to the workspace.
@@ -179,7 +187,7 @@ fn pack(root: &Path, library: &Path, model: &Model, defaults: Option<&str>, vers
     };
     std::fs::create_dir_all(&dir)?;
     let path = dir.join(format!("{}.fmu", model.name));
-    let partial = path.with_extension("fmu.part");
+    let partial = path.with_extension(format!("fmu.{}.part", std::process::id())); // one per concurrent build
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&partial)?);
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     zip.start_file("modelDescription.xml", options)?;

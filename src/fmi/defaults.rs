@@ -36,12 +36,26 @@ pub struct Defaults {
 }
 
 impl Defaults {
+    /// The variant a defaults file's text describes.
+    pub fn variant_of(text: &str) -> Result<Model, String> {
+        let defaults: Defaults = serde_json::from_str(text).map_err(|e| e.to_string())?;
+        defaults.variant()
+    }
+
     /// The variant these defaults describe.
     pub fn variant(&self) -> Result<Model, String> {
         if self.format != FORMAT || self.version != VERSION {
             return Err(format!(
                 "format {:?} version {}: expected {FORMAT:?} version {VERSION}",
                 self.format, self.version
+            ));
+        }
+        // The name becomes a file name beside the library's own FMUs.
+        let plain = self.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+        if self.name.is_empty() || !plain || MODELS.iter().any(|m| m.name == self.name) {
+            return Err(format!(
+                "name {:?}: give letters, digits, '_' or '-', and not a name of this library's models",
+                self.name
             ));
         }
         let base = MODELS
@@ -65,7 +79,7 @@ fn value(base: &Model, name: &str, json: &serde_json::Value) -> Result<Value, St
         (None, _) => return Err(format!("start.{name}: no such variable in {}", base.identifier)),
         _ => None,
     };
-    value.ok_or_else(|| format!("start.{name} = {json}: not a {:?}", kind.expect("known")))
+    value.ok_or_else(|| format!("start.{name} = {json}: not of its type, {:?}", kind.expect("known")))
 }
 
 /// The variants read so far, by the text of their file: a process that
@@ -84,8 +98,7 @@ pub fn variant_in(dir: &Path) -> Result<Option<&'static Model>, String> {
     if let Some((_, model)) = read.iter().find(|(t, _)| *t == text) {
         return Ok(Some(model));
     }
-    let defaults: Defaults = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-    let model = defaults.variant().map_err(|e| format!("{}: {e}", path.display()))?;
+    let model = Defaults::variant_of(&text).map_err(|e| format!("{}: {e}", path.display()))?;
     // Leaked on purpose: instances hold their model for the life of the process.
     let model: &'static Model = Box::leak(Box::new(model));
     read.push((text, model));
@@ -130,7 +143,8 @@ pub fn folder_of_uri(uri: &str) -> Option<std::path::PathBuf> {
         None => rest,
     };
     let decoded = percent_encoding::percent_decode_str(path).decode_utf8().ok()?;
-    Some(std::path::PathBuf::from(decoded.into_owned()))
+    // a relative path would be read against the host's working directory
+    decoded.starts_with('/').then(|| std::path::PathBuf::from(decoded.into_owned()))
 }
 
 #[cfg(test)]
@@ -146,7 +160,7 @@ mod tests {
         ] {
             assert_eq!(folder_of_uri(uri), Some(path.into()), "{uri}");
         }
-        for uri in ["http://host/x", "file://server/share/x", "/tmp/x", "file:///%ff"] {
+        for uri in ["http://host/x", "file://server/share/x", "/tmp/x", "file:///%ff", "file:relative/x"] {
             assert_eq!(folder_of_uri(uri), None, "{uri}");
         }
     }
@@ -176,8 +190,8 @@ mod tests {
         for (start, needle) in [
             (r#"{"gama": 1.0}"#, "start.gama: no such variable"),
             (r#"{"tip.w": 1.0}"#, "tip.w: not a parameter"),
-            (r#"{"rotor.enabled": 1.0}"#, "start.rotor.enabled = 1.0: not a Boolean"),
-            (r#"{"nModes": 2.5}"#, "start.nModes = 2.5: not a Integer"),
+            (r#"{"rotor.enabled": 1.0}"#, "start.rotor.enabled = 1.0: not of its type, Boolean"),
+            (r#"{"nModes": 2.5}"#, "start.nModes = 2.5: not of its type, Integer"),
             (r#"{"nModes": 11}"#, "nModes = 11"),
             (r#"{"zeta": -0.5}"#, "zeta = -0.5"),
         ] {
@@ -187,5 +201,9 @@ mod tests {
         let mut d = defaults("{}");
         d.version = 2;
         assert!(d.variant().err().unwrap().contains("version 2"));
+        for name in ["TailBoom", "../up", "", "a b"] {
+            let d = Defaults { name: name.into(), ..defaults("{}") };
+            assert!(d.variant().err().unwrap_or_default().contains("name"), "{name:?} accepted");
+        }
     }
 }

@@ -93,7 +93,8 @@ impl Model {
             } else if !value.as_f64().is_finite() {
                 Some("must be finite".into())
             } else if row.min.is_some_and(|m| value.as_f64() < m) || row.max.is_some_and(|m| value.as_f64() > m) {
-                Some(format!("must lie in [{}, {}]", row.min.unwrap_or(f64::MIN), row.max.unwrap_or(f64::MAX)))
+                let bound = |b: Option<f64>| b.map_or("∞".to_string(), |b| b.to_string());
+                Some(format!("must lie in [{}, {}]", bound(row.min), bound(row.max)))
             } else {
                 apply(&mut config, *value).err().map(|e| e.to_string())
             };
@@ -142,11 +143,6 @@ impl Model {
         let mut model = Model::new(self.identifier, self.description, self.build, self.base, flags);
         (model.name, model.starts) = (self.name, self.starts.clone());
         model
-    }
-
-    /// The start values this model sets apart from its base's.
-    pub fn starts(&self) -> &[(String, Value)] {
-        &self.starts
     }
 
     pub fn by_vr(&self, vr: u32) -> Option<&Variable> {

@@ -3,7 +3,7 @@
 //! derivatives), by the variable table's roles.
 
 use super::variables::{Derived, Output};
-use crate::physics::boom::Boom;
+use crate::physics::boom::{Boom, Start};
 use crate::physics::load::Loads;
 use crate::physics::simulation::{Simulation, STATES};
 use crate::physics::structure::Plane;
@@ -201,7 +201,12 @@ pub fn summary(boom: &Boom, start: f64) -> String {
             f.join(", ")
         )
     };
-    let (c, how) = (&boom.config, ["at rest", "at the static equilibrium", "on the steady periodic response"]);
+    let c = &boom.config;
+    let how = match c.start {
+        Start::Rest => "at rest",
+        Start::Static => "at the static equilibrium",
+        Start::Periodic => "on the steady periodic response",
+    };
     let rotors = match (c.rotor.enabled, c.tail_rotor.enabled) {
         (true, true) => "the main and the tail rotor's loads built in",
         (true, false) => "the main rotor's load built in",
@@ -211,7 +216,7 @@ pub fn summary(boom: &Boom, start: f64) -> String {
     format!(
         "initialized at t = {start} s, {} with {rotors}: D = {:.4} m, m_L = {:.3} kg/m, EI = {:.4e} N.m2, \
          GJ = {:.4e} N.m2, m_total = {:.2} kg; {}; {}; {}",
-        how[c.start as usize],
+        how,
         sec.diameter,
         sec.mass_per_length,
         sec.rigidity,

@@ -127,7 +127,7 @@ struct Now {
     /// q̈ of the modes kept; the entries beyond them stay 0.
     accel: [f64; MAX_MODES],
     applied: (f64, f64),
-    /// The rotor load's resultant now [N].
+    /// The built-in load's resultant now [N; N·m in torsion].
     rotor: f64,
     tip_acceleration: f64,
     root: RootLoads,

@@ -123,7 +123,8 @@ impl Default for RotorLoad {
     }
 }
 
-/// One harmonic of the rotor load's time factor: `amplitude · cos(frequency t + phase)`.
+/// One harmonic of a rotor load's time factor, `amplitude · cos(m θ(t))`
+/// with θ the blade-passage angle: `frequency` = m θ̇, `phase` = m θ(0).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Harmonic {
     /// Multiple m of the blade-passage frequency.
@@ -285,7 +286,7 @@ impl TailRotor {
 
     /// Thrust on the tip at time t, along +y [N].
     pub fn thrust_at(&self, t: f64) -> f64 {
-        let theta = self.phase + f64::from(self.blades) * 2.0 * PI * self.frequency * t;
+        let theta = self.phase + self.blade_rate() * t;
         self.thrust * (1.0 + self.harmonics[0] * theta.cos() + self.harmonics[1] * (2.0 * theta).cos())
     }
 

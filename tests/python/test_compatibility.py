@@ -3,8 +3,8 @@ target/compatibility/ before the tests run): the folder is a valid vendor
 repository in fmpy's cross-check rules, every model is there for both FMI
 versions and both interfaces with a passed result from each importer that
 runs it, and today's FMUs still reproduce the committed references."""
-import pathlib
 import sys
+import zipfile
 
 import numpy as np
 import pytest
@@ -64,6 +64,16 @@ def test_every_importer_passed_every_model(repo, model):
             assert (found[0] / "passed").is_file(), log
 
 
+@pytest.mark.parametrize("fmi", ["2.0", "3.0"])
+def test_the_models_carry_todays_library(fmi):
+    """The models' FMUs are repacked with today's library, not left from an older build."""
+    binary = {"2.0": "binaries/linux64/TailBoom.so", "3.0": "binaries/x86_64-linux/TailBoom.so"}[fmi]
+    today = zipfile.ZipFile(compatibility.PACKED[fmi] / "TailBoom.fmu").read(binary)
+    for model in MODELS:
+        packed = zipfile.ZipFile(compatibility.PACKED[fmi] / f"{model}.fmu").read(binary)
+        assert packed == today, f"{model}.fmu is stale: run scripts/compatibility.sh"
+
+
 @pytest.mark.parametrize("model", MODELS)
 @pytest.mark.parametrize("fmi", ["2.0", "3.0"])
 def test_todays_fmu_reproduces_the_committed_reference(model, fmi):
@@ -79,6 +89,6 @@ def test_todays_fmu_reproduces_the_committed_reference(model, fmi):
     assert len(r) == len(reference)
     for name in names:
         peak = np.max(np.abs(reference[name]))
-        assert peak > 0, f"{name} moved"
+        assert peak > 0, f"{name} does not move in the reference"
         err = np.max(np.abs(r[name] - reference[name]))
         assert err <= opts["RelTol"] * peak, f"{model} FMI {fmi} {name}: {err:.3e} of peak {peak:.3e}"

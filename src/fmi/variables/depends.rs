@@ -10,8 +10,8 @@ impl Depends {
         const MASS: &[&str] = &["rho_b", "m_c"];
         const ROTOR: &[&str] = &["rotor.f", "rotor.N"];
         const BEAM: &[&str] = &["L", "E", "paperRoots", "nModes", "loadShape", "initialState"];
+        const TAIL_ROTOR_ON: &[&str] = &["tailRotor.enabled"];
         const TAIL_ROTOR: &[&str] = &[
-            "tailRotor.enabled",
             "tailRotor.thrust",
             "tailRotor.f",
             "tailRotor.N",
@@ -41,7 +41,7 @@ impl Depends {
                     g.extend([ROTOR, ROTOR_LOAD]);
                 }
                 if planes.iter().any(|&p| p != Plane::Vertical) {
-                    g.push(TAIL_ROTOR);
+                    g.extend([TAIL_ROTOR_ON, TAIL_ROTOR]);
                 }
                 if planes.iter().any(|&p| p != Plane::Torsion) {
                     g.push(GAUGE_STATIONS);
@@ -52,7 +52,7 @@ impl Depends {
                 &["L", "q_inf", "S_F", "rotor.f", "rotor.N", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3"],
                 &["rotor.phase"],
             ],
-            Depends::TailRotor => vec![&TAIL_ROTOR[1..]],
+            Depends::TailRotor => vec![TAIL_ROTOR],
         };
         let mut names: Vec<&str> = groups.iter().flat_map(|g| g.iter().copied()).collect();
         names.sort_unstable();

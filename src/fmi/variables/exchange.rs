@@ -12,18 +12,23 @@ pub(super) fn model_exchange(b: &mut Builder) {
         let v = b.push(name(i), Kind::Real, Role::State(i), doc);
         v.unit = Some(unit);
         // a static or periodic start puts the modes where the loads hold them
-        v.depends = Depends::Loads(single(Plane::ALL[i / (2 * MAX_MODES)]));
+        v.depends = Depends::Loads(single(plane_of_state(i)));
     }
     for i in 0..6 * MAX_MODES {
         let state_name = name(i);
         let state = b.0.iter().find(|v| v.name == state_name).map(|v| v.vr);
         let doc = format!("Time derivative of {}", name(i));
-        let plane = Plane::ALL[i / (2 * MAX_MODES)];
+        let plane = plane_of_state(i);
         let v = b.push(format!("der({})", name(i)), Kind::Real, Role::Derivative(i), doc);
         v.unit = Some(derivative_unit(i));
         v.derivative_of = state;
         v.depends = Depends::Loads(single(plane));
     }
+}
+
+/// The family whose mode state i belongs to.
+pub fn plane_of_state(i: usize) -> Plane {
+    Plane::ALL[i / (2 * MAX_MODES)]
 }
 
 /// Whether state i is a rate (q̇) rather than a coordinate.

@@ -391,7 +391,7 @@ impl Builder {
         // (a static or periodic start: the loads and parameters), and then
         // also on the inputs it feeds through from.
         let planes = match out.feedthrough() {
-            [] => out.states().first().map_or(&[][..], |&i| single(Plane::ALL[i / (2 * MAX_MODES)])),
+            [] => out.states().first().map_or(&[][..], |&i| single(plane_of_state(i))),
             planes => planes,
         };
         let depends = if planes.is_empty() { Depends::Nothing } else { Depends::Loads(planes) };
@@ -487,7 +487,7 @@ mod rotor;
 mod three_axes;
 
 use exchange::{model_exchange, single};
-pub use exchange::{state_name, velocity};
+pub use exchange::{plane_of_state, state_name, velocity};
 use flight::flight;
 use paper::{calculated, enable_rotor, geometry_parameters, inputs, model_parameters, outputs, rotor_parameters};
 use real_boom::real_boom;

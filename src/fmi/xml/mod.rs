@@ -10,7 +10,7 @@ mod fmi3;
 use super::instance::CATEGORIES;
 use super::model::{Model, TAIL_BOOM};
 use super::snapshot::hash64;
-use super::variables::{velocity, Output, Role, Value, Variable};
+use super::variables::{plane_of_state, velocity, Output, Role, Value, Variable};
 use crate::physics::boom::MAX_MODES;
 use crate::physics::structure::Plane;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
@@ -233,7 +233,7 @@ fn structure(table: &[Variable], exchange: bool) -> Structure {
         .filter_map(|v| match v.role {
             // q̇ is its own state; q̈ = f − 2ζω q̇ − ω² q reads both and the family's loads.
             Role::Derivative(i) if velocity(i) => {
-                let plane = Plane::ALL[i / (2 * MAX_MODES)];
+                let plane = plane_of_state(i);
                 Some(unknown(v, [vec![state(i - MAX_MODES), state(i)], inputs(&[plane])].concat()))
             }
             Role::Derivative(i) => Some(unknown(v, vec![state(i + MAX_MODES)])),
