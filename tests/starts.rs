@@ -93,6 +93,14 @@ fn rotors(start: Start, zeta: f64) -> BoomConfig {
     c
 }
 
+/// Each family with the blade-passage frequency [Hz] of the rotor that drives it: the main rotor the
+/// vertical one, the tail rotor the lateral one and torsion.
+fn passages(c: &BoomConfig) -> [(usize, f64); 3] {
+    let main = c.rotor.frequency * f64::from(c.rotor.blades);
+    let tail = c.tail_rotor.frequency * f64::from(c.tail_rotor.blades);
+    [(0, main), (1, tail), (2, tail)]
+}
+
 /// Tip motion of each family at every step.
 fn tips(sim: &mut Simulation, steps: usize, h: f64) -> Vec<[f64; 3]> {
     (0..steps)
@@ -106,10 +114,8 @@ fn tips(sim: &mut Simulation, steps: usize, h: f64) -> Vec<[f64; 3]> {
 #[test]
 fn a_periodic_start_repeats_from_its_first_period() {
     let c = rotors(Start::Periodic, 0.02);
-    let (main, tail) = (c.rotor.frequency * 4.0, c.tail_rotor.frequency * 2.0);
-    // one period of the main rotor's blade passage and of the tail rotor's: a step that divides both exactly
-    // is not to be had, so each family is checked over its own period, 400 steps
-    for (plane, passage) in [(0, main), (1, tail), (2, tail)] {
+    // a step that divides both rotors' periods exactly is not to be had: each family over its own, 400 steps
+    for (plane, passage) in passages(&c) {
         let h = 1.0 / passage / 400.0;
         let mut sim = Simulation::new(c.clone()).unwrap();
         sim.apply_start().unwrap();
@@ -126,8 +132,7 @@ fn a_start_at_rest_converges_to_the_periodic_start() {
     // After a whole number of its load's periods, about 60 s, a run started at rest is where the
     // periodic start begins: its transient has died away (e^(−ζ ω1 t) < 1e-25).
     let c = rotors(Start::Periodic, 0.02);
-    let (main, tail) = (c.rotor.frequency * 4.0, c.tail_rotor.frequency * 2.0);
-    for (plane, passage) in [(0, main), (1, tail), (2, tail)] {
+    for (plane, passage) in passages(&c) {
         let h = 1.0 / passage / 40.0;
         let periods = (60.0 * passage).round() as usize;
         let mut rest = Simulation::new(rotors(Start::Rest, 0.02)).unwrap();

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{dir, read, run, s, tailboom};
+use common::{dir, read, refused, s, tailboom};
 use std::path::Path;
 
 const TAIL_ROTOR: [&str; 6] = ["simulate", "--tail-rotor", "--zeta", "0.02", "--duration", "2"];
@@ -161,14 +161,12 @@ fn settle_measures_the_settled_part_of_the_csv() {
 
     // a settling time that leaves no run is refused before it runs
     for bad in ["2", "5", "-0.5"] {
-        let out = run(&["simulate", "--duration", "2", "--settle", bad, "--out", s(&d.join("bad"))]);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(!out.status.success() && err.contains("--settle") && err.contains("before the end"), "{bad}: {err}");
+        let err = refused(&["simulate", "--duration", "2", "--settle", bad, "--out", s(&d.join("bad"))]);
+        assert!(err.contains("--settle") && err.contains("before the end"), "{bad}: {err}");
         assert!(!d.join("bad").exists());
         let grid = ["sweep", "--grid", "zeta=0.01,0.02", "--duration", "2", "--settle", bad];
-        let out = run(&[&grid[..], &["--out", s(&d.join("bad-sweep"))]].concat());
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(!out.status.success() && err.contains("--settle"), "sweep --settle {bad}: {err}");
+        let err = refused(&[&grid[..], &["--out", s(&d.join("bad-sweep"))]].concat());
+        assert!(err.contains("--settle"), "sweep --settle {bad}: {err}");
         assert!(!d.join("bad-sweep").exists(), "refused before anything runs");
     }
     std::fs::remove_dir_all(d).ok();
@@ -216,9 +214,8 @@ fn a_periodic_start_has_no_start_up_transient() {
         let (first, last) = ends(&column(&header, &rest, col), 434);
         assert!(first > 1.3 * last, "at rest {col}: {first} vs {last}");
     }
-    let out = run(&["simulate", "--start", "moving", "--out", s(&d)]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success() && err.contains("rest, static, periodic"), "{err}");
+    let err = refused(&["simulate", "--start", "moving", "--out", s(&d)]);
+    assert!(err.contains("rest, static, periodic"), "{err}");
     std::fs::remove_dir_all(d).ok();
 }
 

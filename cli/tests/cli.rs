@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{dir as out_dir, run, tailboom};
+use common::{dir as out_dir, refused, tailboom};
 
 /// The numbers on a line (a leading sign and decimals included).
 fn numbers(line: &str) -> Vec<f64> {
@@ -84,7 +84,6 @@ fn modes_of_a_real_boom_take_its_parameters() {
     assert!((first[1] - 6.03).abs() < 0.01 && (first[2] - 8.05).abs() < 0.01, "{first:?}");
     assert!(text.contains("warning: mode 1 at"), "f1 = 6.03 Hz sits 0.1 % above 1/rev:\n{text}");
     assert!(out.join("modes.png").exists());
-    let bad = run(&["modes", "--set", "mass[1].x=9", "--set", "mass[1].m=3"]);
-    assert!(!bad.status.success());
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("mass[1].x = 9"), "{}", String::from_utf8_lossy(&bad.stderr));
+    let err = refused(&["modes", "--set", "mass[1].x=9", "--set", "mass[1].m=3"]);
+    assert!(err.contains("mass[1].x = 9"), "{err}");
 }

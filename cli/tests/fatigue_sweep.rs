@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{dir, read, run, s, tailboom};
+use common::{dir, read, refused, s, tailboom};
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -151,12 +151,10 @@ fn an_unknown_parameter_is_a_clear_error() {
     let d = dir("unknown");
     let cases = d.join("cases.csv");
     std::fs::write(&cases, "gamma,nope\n0,1\n").unwrap();
-    let out = run(&["sweep", "--cases", s(&cases), "--out", s(&d)]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success() && err.contains("\"nope\""), "{err}");
-    let out = run(&["simulate", "--set", "f[1]=3", "--duration", "0.1", "--out", s(&d)]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success() && err.contains("not a parameter"), "{err}");
+    let err = refused(&["sweep", "--cases", s(&cases), "--out", s(&d)]);
+    assert!(err.contains("\"nope\""), "{err}");
+    let err = refused(&["simulate", "--set", "f[1]=3", "--duration", "0.1", "--out", s(&d)]);
+    assert!(err.contains("not a parameter"), "{err}");
     std::fs::remove_dir_all(d).ok();
 }
 

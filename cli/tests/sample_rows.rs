@@ -1,32 +1,12 @@
 //! `tailboom sweep --sample` (seeded Monte Carlo cases) and the chunk runner the Dask path uses
 //! (`--cases-out`, `--rows-out`): their rows are `tailboom sweep`'s, byte for byte.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
+
+use common::{dir, refused, run, s, tailboom};
+use std::path::Path;
 
 const SHORT: [&str; 2] = ["--duration", "0.5"];
-
-fn run(args: &[&str]) -> Output {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    Command::new(env!("CARGO_BIN_EXE_tailboom")).args(args).current_dir(root).output().expect("running tailboom")
-}
-
-fn tailboom(args: &[&str]) -> String {
-    let out = run(args);
-    assert!(out.status.success(), "tailboom {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
-    String::from_utf8(out.stdout).expect("utf-8 output")
-}
-
-fn dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tailboom-sample-test-{}-{name}", std::process::id()));
-    std::fs::remove_dir_all(&dir).ok();
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
 
 fn text(p: &Path) -> String {
     std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
@@ -108,9 +88,8 @@ fn a_bad_sample_is_an_error_before_anything_runs() {
         (&["--dist", "zeta=uniform(0,0.1)"][..], "go with --sample"),
         (&["--sample", "3", "--dist", "zeta=uniform(0,0.1)", "--grid", "gamma=0,1"][..], "give one of"),
     ] {
-        let out = run(&[&["sweep", "--out", s(&d)][..], bad].concat());
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(!out.status.success() && err.contains(said), "{bad:?}: {err}");
+        let err = refused(&[&["sweep", "--out", s(&d)][..], bad].concat());
+        assert!(err.contains(said), "{bad:?}: {err}");
         assert!(!d.join("sweep.csv").exists(), "{bad:?} ran");
     }
     std::fs::remove_dir_all(d).ok();
@@ -125,10 +104,9 @@ fn serve_answers_chunk_after_chunk_with_the_rows_of_sweep() {
     let out = d.join("out");
     tailboom(&[&["sweep", "--cases", s(&d.join("cases.csv")), "--out", s(&out)][..], &SHORT].concat());
     let sweep = text(&out.join("sweep.csv"));
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_tailboom"))
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_tailboom"))
         .args([&["sweep", "--serve", "--jobs", "1"][..], &SHORT].concat())
-        .current_dir(root)
+        .current_dir(common::root())
         .stdin(std::process::Stdio::piped())
         .stdout(std::process::Stdio::piped())
         .spawn()

@@ -148,7 +148,7 @@ impl Boom {
         match plane {
             Plane::Vertical => RotorDrive {
                 phase: rotor.phase,
-                rate: f64::from(rotor.blades) * rotor.angular_speed(),
+                rate: rotor.blade_rate(),
                 scale: rotor.force_scale(),
                 shape: DriveShape::HalfSine,
                 harmonics: self.harmonics.clone(),
@@ -183,13 +183,13 @@ impl Boom {
     /// Blade-passage angle θ(t) = φ + NΩt of the rotor load.
     pub fn rotor_angle(&self, t: f64) -> f64 {
         let rotor = &self.config.rotor;
-        rotor.phase + f64::from(rotor.blades) * rotor.angular_speed() * t
+        rotor.phase + rotor.blade_rate() * t
     }
 
     /// N Ω t0, the paper's dimensionless blade-passage frequency.
     pub fn n_omega_bar(&self) -> f64 {
         let rotor = &self.config.rotor;
-        self.section.dimensionless(f64::from(rotor.blades) * rotor.angular_speed())
+        self.section.dimensionless(rotor.blade_rate())
     }
 
     /// Natural frequencies of the vertical modes kept [Hz].

@@ -154,6 +154,11 @@ impl RotorLoad {
         2.0 * PI * self.frequency
     }
 
+    /// The blade-passage rate NΩ [rad/s]: θ = φ + NΩt.
+    pub fn blade_rate(&self) -> f64 {
+        f64::from(self.blades) * self.angular_speed()
+    }
+
     /// Total rotor force scale q∞ S_F α1 [N]: the resultant is this times g(t).
     pub fn force_scale(&self) -> f64 {
         if self.enabled {
@@ -179,7 +184,7 @@ impl RotorLoad {
 
     /// The time factor g(t) evaluated directly from eq. (2).
     pub fn time_factor(&self, t: f64) -> f64 {
-        let theta = self.phase + f64::from(self.blades) * self.angular_speed() * t;
+        let theta = self.phase + self.blade_rate() * t;
         1.0 + self.alpha2 * (1.0 + self.alpha3 * theta.cos()).powi(self.blades as i32)
     }
 
@@ -194,7 +199,7 @@ impl RotorLoad {
                 coeff[k.abs_diff(2 * j)] += weight * binomial(k, j);
             }
         }
-        let blade_rate = n as f64 * self.angular_speed();
+        let blade_rate = self.blade_rate();
         (0..=n)
             .map(|m| Harmonic {
                 order: m as u32,

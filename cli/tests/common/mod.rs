@@ -23,6 +23,14 @@ pub fn tailboom(args: &[&str]) -> String {
     stdout
 }
 
+/// What `tailboom args` wrote to stderr, asserting it failed.
+pub fn refused(args: &[&str]) -> String {
+    let out = run(args);
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(!out.status.success(), "tailboom {args:?} succeeded; stderr: {stderr}");
+    stderr
+}
+
 /// An empty folder of the system's temporary one, for this process and `name`.
 pub fn dir(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("tailboom-cli-test-{}-{name}", std::process::id()));
