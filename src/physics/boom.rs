@@ -7,6 +7,7 @@ pub use crate::physics::basis::MAX_MODES;
 use crate::physics::basis::{Basis, Component, Mode, Request, Side};
 use crate::physics::family::{DriveShape, RotorDrive};
 use crate::physics::load::{Harmonic, LoadShape, RotorLoad, TailRotor};
+use crate::physics::model_file::Model;
 use crate::physics::modes::Roots;
 use crate::physics::section::{BoomGeometry, Section};
 use crate::physics::structure::{Plane, Structure, GAUGES};
@@ -41,6 +42,11 @@ pub struct BoomConfig {
     pub tail_rotor: TailRotor,
     /// Where a run starts.
     pub start: Start,
+    /// A modal model from a file: with one, the boom's structure (stations,
+    /// mass, section, modes) is the file's, and `geometry`'s section, the
+    /// structure, the mode counts and `roots` have no effect.
+    #[serde(skip)]
+    pub model: Option<Arc<Model>>,
 }
 
 /// Where a run starts (the FMU's `initialState`).
@@ -88,6 +94,7 @@ impl Default for BoomConfig {
             rotor: RotorLoad::default(),
             tail_rotor: TailRotor::default(),
             start: Start::Rest,
+            model: None,
         }
     }
 }

@@ -4,6 +4,7 @@
 //!   and which planes the offset masses couple into one family;
 //! - `modes`: the uniform clamped boom's cantilever modes in closed form;
 //! - `fe`: numerical modes of any other boom, its coupled planes assembled together (hierarchical elements);
+//! - `model_file`: a boom's modal model as a file (`tailboom-modes`), parsed and checked;
 //! - `shape`: one component of a mode shape, whichever way it was computed;
 //! - `basis`: one family's modes, a component in each of its planes, with every load projection on them;
 //! - `boom`: the configured boom, with a basis per family (a plane each, or planes coupled);
@@ -15,6 +16,7 @@ pub mod boom;
 pub mod family;
 pub mod fe;
 pub mod load;
+pub mod model_file;
 pub mod modes;
 pub mod oscillator;
 pub mod section;
