@@ -4,6 +4,7 @@
 
 use gauss_quad::GaussLegendre;
 use std::f64::consts::PI;
+use tailboom::physics::basis::Origin;
 use tailboom::physics::fe::{self, Mesh};
 use tailboom::{BoomConfig, BoomGeometry, Loads, Plane, PointMass, Simulation, STRIPS};
 
@@ -110,7 +111,10 @@ fn a_tip_polar_inertia_gives_the_roots_of_beta_tan_beta() {
         let mut c = BoomConfig { torsion_modes: 6, ..BoomConfig::default() };
         c.structure.masses[0].polar = jx;
         let sim = Simulation::new(c).unwrap();
-        assert!(!sim.boom().basis(Plane::Torsion).closed_form && sim.boom().basis(Plane::Vertical).closed_form);
+        assert!(
+            sim.boom().basis(Plane::Torsion).origin == Origin::Elements
+                && sim.boom().basis(Plane::Vertical).origin == Origin::ClosedForm
+        );
         let roots = tip_inertia_roots(ix * 4.0 / jx, 6);
         for (n, (f, beta)) in sim.boom().frequencies(Plane::Torsion).iter().zip(roots).enumerate() {
             let exact = beta / 4.0 * (gj / ix).sqrt() / std::f64::consts::TAU;

@@ -26,6 +26,9 @@ pub struct ModesArgs {
     /// section and the modes the FMU keeps (nModes, nModesTorsion)
     #[arg(long, value_name = "FILE.json")]
     export: Option<std::path::PathBuf>,
+    /// Equal intervals of [0, L] that --export writes the shapes at (each mass's station joins them)
+    #[arg(long, default_value_t = crate::export::INTERVALS, value_name = "N")]
+    intervals: usize,
     #[command(flatten)]
     out: OutArgs,
 }
@@ -46,7 +49,10 @@ pub fn run(args: &ModesArgs) -> Result<()> {
     if let Some(path) = &args.export {
         let kept = Boom::new(config.clone()).map_err(|e| anyhow!("{e}"))?;
         let name = path.file_stem().map_or("boom".into(), |s| s.to_string_lossy().into_owned());
-        crate::export::write(&kept, &name, path)?;
+        if args.intervals == 0 {
+            bail!("--intervals 0: give at least 1");
+        }
+        crate::export::write(&kept, &name, path, args.intervals)?;
         println!("\nwrote {} ({} modes)", path.display(), kept.families.iter().map(|b| b.modes.len()).sum::<usize>());
     }
     let vertical = boom.near_rotor_orders().into_iter().filter(|n| n.plane == Plane::Vertical && n.mode <= args.modes);

@@ -211,7 +211,7 @@ pub fn summary(boom: &Boom, start: f64) -> String {
                 }
             })
             .collect();
-        let kind = if b.closed_form { "closed-form" } else { "numerical" };
+        let kind = b.origin.name();
         let with: Vec<&str> = b.sides.iter().map(|s| s.plane).filter(|q| *q != p).map(Plane::name).collect();
         let with = if coupled { format!(" coupled with {}", with.join(" and ")) } else { String::new() };
         format!("{kind} {} modes{with} at [{}] Hz", p.name(), f.join(", "))

@@ -11,7 +11,7 @@ use crate::physics::modes::{self, ModeShape, Roots};
 use crate::physics::oscillator::Oscillator;
 use crate::physics::section::BoomGeometry;
 use crate::physics::shape::Shape;
-use crate::physics::structure::{FamilyLayout, Layout, Lumped, Offset, Operator, Plane, Scale};
+use crate::physics::structure::{FamilyLayout, Layout, Lumped, Offset, Operator, Plane};
 use std::f64::consts::{PI, TAU};
 
 /// Largest number of modes a family keeps.
@@ -118,8 +118,8 @@ pub struct Basis {
     /// Each mode's component in each side's plane: `components[side][mode]`.
     pub components: Vec<Vec<Component>>,
     pub sides: Vec<Side>,
-    /// Whether the modes are the closed-form ones.
-    pub closed_form: bool,
+    /// Where its modes came from.
+    pub origin: Origin,
     /// The family's reference mass (polar inertia for torsion alone) per length at the root, and L.
     pub mass_per_length: f64,
     pub length: f64,
@@ -138,23 +138,59 @@ pub struct Request<'a> {
     pub load_shape: LoadShape,
     /// Gauge stations [m] (bending only).
     pub gauges: &'a [f64],
-    /// The geometry, for the gauge sections of a tapered boom.
+    /// The geometry, for the skin thickness of the Bredt shear stress.
     pub geometry: &'a BoomGeometry,
-    pub taper: bool,
 }
 
-/// A mode as found, before its projections.
-struct Found {
-    omega: f64,
-    side: usize,
-    shares: Vec<f64>,
-    shapes: Vec<Shape>,
+/// A mode as found, before its projections: ω [rad/s], the side holding most
+/// of its kinetic energy, its shares of that energy and its shape in each of
+/// the family's planes (normalised to the generalised mass m_ref L).
+pub struct Found {
+    pub omega: f64,
+    /// Its own damping ratio, where its source gives one.
+    pub damping: Option<f64>,
+    pub side: usize,
+    pub shares: Vec<f64>,
+    pub shapes: Vec<Shape>,
+}
+
+/// Where a family's modes come from.
+pub enum Source {
+    /// The uniform clamped boom's, in closed form (a family of one plane).
+    ClosedForm,
+    /// The element model's.
+    Elements,
+    /// Given, by frequency (a modal model file's).
+    Given(Vec<Found>),
+}
+
+/// Where a basis's modes came from, as the log names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Origin {
+    ClosedForm,
+    Elements,
+    Given,
+}
+
+impl Origin {
+    pub fn name(self) -> &'static str {
+        match self {
+            Origin::ClosedForm => "closed-form",
+            Origin::Elements => "numerical",
+            Origin::Given => "given",
+        }
+    }
 }
 
 impl Basis {
-    /// The modes of `family`: in closed form when `closed_form` (one plane), numerically otherwise.
-    pub fn new(family: &FamilyLayout, closed_form: bool, request: &Request) -> Result<Basis, ParamError> {
-        let (spectra, found) = shapes(family, closed_form, request)?;
+    /// The modes of `family`, from `source`.
+    pub fn new(family: &FamilyLayout, source: Source, request: &Request) -> Result<Basis, ParamError> {
+        let origin = match source {
+            Source::ClosedForm => Origin::ClosedForm,
+            Source::Elements => Origin::Elements,
+            Source::Given(_) => Origin::Given,
+        };
+        let (spectra, found) = shapes(family, source, request)?;
         let reference = family.reference();
         let mut counted = [0; 3];
         let mut components: Vec<Vec<Component>> = family.planes.iter().map(|_| Vec::new()).collect();
@@ -162,7 +198,9 @@ impl Basis {
             .into_iter()
             .map(|f| {
                 let plane = family.planes[f.side].0;
-                let zeta = request.mode_zeta[plane as usize][counted[plane as usize]].unwrap_or(request.zeta);
+                // A damping parameter of its own, else its source's, else zeta.
+                let own = request.mode_zeta[plane as usize][counted[plane as usize]];
+                let zeta = own.or(f.damping).unwrap_or(request.zeta);
                 counted[plane as usize] += 1;
                 let (mode, parts) = Mode::new(f, plane, zeta, family, request);
                 components.iter_mut().zip(parts).for_each(|(side, c)| side.push(c));
@@ -179,7 +217,7 @@ impl Basis {
             modes,
             components,
             sides,
-            closed_form,
+            origin,
             mass_per_length: reference.scale.mass,
             length: reference.reference.length,
             cross: cross_terms(family, request.gauges),
@@ -189,7 +227,7 @@ impl Basis {
     /// No planes and no modes.
     pub fn empty() -> Basis {
         let (modes, components, sides, cross) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-        Basis { modes, components, sides, closed_form: true, mass_per_length: 1.0, length: 1.0, cross }
+        Basis { modes, components, sides, origin: Origin::ClosedForm, mass_per_length: 1.0, length: 1.0, cross }
     }
 
     /// The same modes in another plane alike (a family of one bending plane).
@@ -220,11 +258,7 @@ impl Basis {
 
 impl Side {
     fn new(plane: Plane, layout: &Layout, spectrum: Vec<f64>, r: &Request) -> Result<Side, ParamError> {
-        let sec = &layout.reference;
-        let stress_per_load = match layout.operator {
-            Operator::Bending => 0.5 * sec.diameter / sec.rigidity,
-            Operator::Torsion => 1.0 / (2.0 * PI / 4.0 * sec.diameter * sec.diameter * r.geometry.skin),
-        };
+        let stress_per_load = layout.stress_per_load(0.0, r.geometry.skin)?;
         let gauges = match layout.operator {
             Operator::Bending => r.gauges.iter().map(|&x| Station::new(x, layout, r)).collect::<Result<_, _>>()?,
             Operator::Torsion => Vec::new(),
@@ -235,11 +269,15 @@ impl Side {
 
 /// Each plane's first MAX_MODES natural frequencies [Hz], and the kept
 /// modes, plane by plane, each plane's by frequency.
-fn shapes(family: &FamilyLayout, closed_form: bool, r: &Request) -> Result<(Vec<Vec<f64>>, Vec<Found>), ParamError> {
+fn shapes(family: &FamilyLayout, source: Source, r: &Request) -> Result<(Vec<Vec<f64>>, Vec<Found>), ParamError> {
     let layout = family.reference();
     let t0 = layout.scale.t0;
-    let one = |omega: f64, shape: Shape| Found { omega, side: 0, shares: vec![1.0], shapes: vec![shape] };
-    if closed_form {
+    let one =
+        |omega: f64, shape: Shape| Found { omega, damping: None, side: 0, shares: vec![1.0], shapes: vec![shape] };
+    if let Source::Given(found) = source {
+        return Ok(kept(family, found, r));
+    }
+    if matches!(source, Source::ClosedForm) {
         let kept = r.modes[family.planes[0].0 as usize];
         return Ok(match layout.operator {
             Operator::Bending => {
@@ -268,21 +306,32 @@ fn shapes(family: &FamilyLayout, closed_form: bool, r: &Request) -> Result<(Vec<
         counts.iter().all(|&c| c >= MAX_MODES)
     };
     let modes = fe::modes_until(family, Mesh::default(), enough).ok_or_else(|| ParamError::new("taper", 0.0, why))?;
+    let found = modes.into_iter().map(|mode| Found {
+        omega: mode.lambda.sqrt() / t0,
+        damping: None,
+        side: mode.dominant(),
+        shares: mode.shares,
+        shapes: mode.components.into_iter().map(Shape::Numerical).collect(),
+    });
+    Ok(kept(family, found.collect(), r))
+}
+
+/// Each plane's first MAX_MODES natural frequencies [Hz] (NaN past the
+/// last), and the modes kept, plane by plane, from `found` by frequency.
+fn kept(family: &FamilyLayout, found: Vec<Found>, r: &Request) -> (Vec<Vec<f64>>, Vec<Found>) {
     let mut spectra = vec![Vec::new(); family.planes.len()];
     let mut kept: Vec<Vec<Found>> = (0..family.planes.len()).map(|_| Vec::new()).collect();
-    for mode in modes {
-        let side = mode.dominant();
-        let omega = mode.lambda.sqrt() / t0;
+    for mode in found {
+        let side = mode.side;
         if spectra[side].len() < MAX_MODES {
-            spectra[side].push(omega / TAU);
+            spectra[side].push(mode.omega / TAU);
         }
         if kept[side].len() < r.modes[family.planes[side].0 as usize] {
-            let shapes = mode.components.into_iter().map(Shape::Numerical).collect();
-            kept[side].push(Found { omega, side, shares: mode.shares, shapes });
+            kept[side].push(mode);
         }
     }
     spectra.iter_mut().for_each(|s| s.resize(MAX_MODES, f64::NAN));
-    Ok((spectra, kept.into_iter().flatten().collect()))
+    (spectra, kept.into_iter().flatten().collect())
 }
 
 impl Mode {
@@ -492,8 +541,6 @@ impl Station {
     fn new(x: f64, layout: &Layout, r: &Request) -> Result<Station, ParamError> {
         let length = layout.reference.length;
         let s = x / length;
-        let section = if r.taper { r.geometry.tapered_section(s)? } else { layout.reference.clone() };
-        let bending = Scale::of(&section, Operator::Bending);
         // ∫_s^1 (x̄ − s) ½π sin(πx̄) dx̄ = (1 − s)/2 − sin(πs)/(2π), and (1 − s)²/2 uniform.
         let half_sine = length * (0.5 * (1.0 - s) - (PI * s).sin() / TAU);
         let per_total = match r.load_shape {
@@ -508,14 +555,14 @@ impl Station {
         let (m_ref, l) = (layout.scale.mass, length);
         // ∫_s^1 (x̄ − s) ρ x̄ᵏ dx̄, k = 0, 1: polynomials, exact by 4-point Gauss.
         let rule = gauss_quad::GaussLegendre::new(4).expect("4 points");
-        let moment = |k: i32| rule.integrate(s, 1.0, |u| (u - s) * layout.density(u) * u.powi(k));
+        let moment = |k: i32| layout.density.integrate(&rule, s, 1.0, |u, rho| (u - s) * rho * u.powi(k));
         let outboard: Vec<&Lumped> = layout.masses.iter().filter(|m| m.station > s).collect();
         let lumped = |k: i32| outboard.iter().map(|m| m.mass * (m.station - s) * m.station.powi(k)).sum::<f64>();
         let rotary: f64 = outboard.iter().map(|m| m.rotary).sum();
         let scale = m_ref * l * l;
         Ok(Station {
             x,
-            strain_per_moment: 0.5 * section.diameter / bending.stiffness,
+            strain_per_moment: layout.stress_per_load(s, r.geometry.skin)?,
             per_total,
             per_strip,
             per_tip: length - x,

@@ -4,10 +4,11 @@
 
 use crate::error::ParamError;
 pub use crate::physics::basis::MAX_MODES;
-use crate::physics::basis::{Basis, Component, Mode, Request, Side};
+use crate::physics::basis::{Basis, Component, Mode, Request, Side, Source};
 use crate::physics::family::{DriveShape, RotorDrive};
+use crate::physics::given::Given;
 use crate::physics::load::{Harmonic, LoadShape, RotorLoad, TailRotor};
-use crate::physics::model_file::Model;
+use crate::physics::model_file::{ModalModel, Model};
 use crate::physics::modes::Roots;
 use crate::physics::section::{BoomGeometry, Section};
 use crate::physics::structure::{Plane, Structure, GAUGES};
@@ -115,8 +116,12 @@ pub struct Boom {
 
 impl Boom {
     pub fn new(config: BoomConfig) -> Result<Boom, ParamError> {
+        if let Some(model) = config.model.clone() {
+            return Boom::given(config, &model.file);
+        }
         let c = &config;
         let section = c.geometry.section()?;
+        validate_structure(c, section.length)?;
         validate(c, section.length)?;
         let request = Request {
             modes: [c.modes, c.modes, c.torsion_modes],
@@ -126,7 +131,6 @@ impl Boom {
             load_shape: c.load_shape,
             gauges: &c.gauges,
             geometry: &c.geometry,
-            taper: c.structure.taper,
         };
         let s = &c.structure;
         let mut families: Vec<Arc<Basis>> = Vec::new();
@@ -140,11 +144,32 @@ impl Boom {
             }
             let layout = s.family_layout(&c.geometry, &planes)?;
             let closed_form = planes.len() == 1 && s.is_closed_form(planes[0]);
-            families.push(Arc::new(Basis::new(&layout, closed_form, &request)?));
+            let source = if closed_form { Source::ClosedForm } else { Source::Elements };
+            families.push(Arc::new(Basis::new(&layout, source, &request)?));
         }
         let harmonics = if c.rotor.enabled { c.rotor.harmonics() } else { Vec::new() };
         let section = c.structure.layout(&c.geometry, Plane::Vertical)?.reference;
         Ok(Boom { config, section, families, harmonics })
+    }
+
+    /// The boom of a modal model file: one family of all three planes, with
+    /// every mode the file has, up to MAX_MODES counted in each plane.
+    fn given(config: BoomConfig, file: &ModalModel) -> Result<Boom, ParamError> {
+        let c = &config;
+        validate(c, file.length)?;
+        let given = Given::new(file);
+        let request = Request {
+            modes: [MAX_MODES; 3],
+            zeta: c.zeta,
+            mode_zeta: &c.mode_zeta,
+            roots: c.roots,
+            load_shape: c.load_shape,
+            gauges: &c.gauges,
+            geometry: &c.geometry,
+        };
+        let basis = Basis::new(&given.family, Source::Given(given.modes), &request)?;
+        let harmonics = if c.rotor.enabled { c.rotor.harmonics() } else { Vec::new() };
+        Ok(Boom { section: given.section, config, families: vec![Arc::new(basis)], harmonics })
     }
 
     /// The family carrying `plane`, and the side of it that is `plane`.
@@ -289,10 +314,20 @@ impl Boom {
     }
 }
 
-fn validate(config: &BoomConfig, length: f64) -> Result<(), ParamError> {
+/// The parameters of the parametric boom's structure.
+fn validate_structure(config: &BoomConfig, length: f64) -> Result<(), ParamError> {
     for (name, n) in [("nModes", config.modes), ("nModesTorsion", config.torsion_modes)] {
         ParamError::require(name, n as f64, (1..=MAX_MODES).contains(&n), "must be 1…10")?;
     }
+    config.structure.validate(length)?;
+    let generalised = !config.structure.is_uniform_clamped();
+    let why = "the paper's rounded roots belong to the uniform clamped boom: \
+               set paperRoots = false for a tapered boom, concentrated masses or a flexible root";
+    ParamError::require("paperRoots", 1.0, !(generalised && config.roots == Roots::Paper), why)
+}
+
+/// The parameters every boom takes: damping, gauges, rotors.
+fn validate(config: &BoomConfig, length: f64) -> Result<(), ParamError> {
     let z = config.zeta;
     ParamError::require("zeta", z, z.is_finite() && (0.0..1.0).contains(&z), "must be in [0, 1)")?;
     for (names, zetas) in MODE_ZETA_NAMES.iter().zip(&config.mode_zeta) {
@@ -302,16 +337,11 @@ fn validate(config: &BoomConfig, length: f64) -> Result<(), ParamError> {
             }
         }
     }
-    config.structure.validate(length)?;
     const NAMES: [&str; GAUGES] = ["gauge[1].x", "gauge[2].x", "gauge[3].x", "gauge[4].x"];
     for (name, &x) in NAMES.iter().zip(&config.gauges) {
         let why = format!("a gauge must be on the boom, 0 <= x < L = {length} m");
         ParamError::require(name, x, x.is_finite() && (0.0..length).contains(&x), &why)?;
     }
-    let generalised = !config.structure.is_uniform_clamped();
-    let why = "the paper's rounded roots belong to the uniform clamped boom: \
-               set paperRoots = false for a tapered boom, concentrated masses or a flexible root";
-    ParamError::require("paperRoots", 1.0, !(generalised && config.roots == Roots::Paper), why)?;
     config.tail_rotor.validate()?;
     config.rotor.validate()
 }

@@ -21,7 +21,7 @@
 //! the ones we keep, are then the largest eigenvalues, which a dense
 //! symmetric solver gets to full relative precision.
 
-use crate::physics::structure::{FamilyLayout, Layout, Operator, Plane};
+use crate::physics::structure::{Density, FamilyLayout, Layout, Operator, Plane};
 use gauss_quad::GaussLegendre;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use std::collections::HashMap;
@@ -50,8 +50,7 @@ pub struct Elements {
     /// Element ends on [0, 1], increasing.
     pub nodes: Vec<f64>,
     pub order: usize,
-    /// ρ(x̄) = Σ density[i] x̄ⁱ.
-    pub density: Vec<f64>,
+    pub density: Density,
     /// Gauss–Legendre rules: exact for polynomials of φ's degree times ρ, and
     /// with extra points for a smooth (trigonometric) weight.
     rules: [GaussLegendre; 2],
@@ -91,7 +90,7 @@ impl Elements {
 
     /// ρ(x̄).
     pub fn density(&self, x: f64) -> f64 {
-        self.density.iter().rev().fold(0.0, |acc, c| acc * x + c)
+        self.density.value(x)
     }
 
     /// The local functions' values at the nodes of `smooth`'s rule on [lo, hi]

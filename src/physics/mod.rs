@@ -5,20 +5,26 @@
 //! - `modes`: the uniform clamped boom's cantilever modes in closed form;
 //! - `fe`: numerical modes of any other boom, its coupled planes assembled together (hierarchical elements);
 //! - `model_file`: a boom's modal model as a file (`tailboom-modes`), parsed and checked;
+//! - `sampled`: a mode component given at stations (a model file's), cubic or linear between them;
 //! - `shape`: one component of a mode shape, whichever way it was computed;
 //! - `basis`: one family's modes, a component in each of its planes, with every load projection on them;
+//! - `export`: a parametric boom written as a modal model file;
+//! - `given`: the boom of a modal model file, its modes one family of all three planes;
 //! - `boom`: the configured boom, with a basis per family (a plane each, or planes coupled);
 //! - `family`: one family's modes in motion;
 //! - `load`, `oscillator`, `simulation`: the loads, the exact step, the boom in motion.
 
 pub mod basis;
 pub mod boom;
+pub mod export;
 pub mod family;
 pub mod fe;
+pub mod given;
 pub mod load;
 pub mod model_file;
 pub mod modes;
 pub mod oscillator;
+pub mod sampled;
 pub mod section;
 pub mod shape;
 pub mod simulation;

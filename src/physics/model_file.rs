@@ -303,20 +303,31 @@ fn non_negative(name: &str, v: &[f64]) -> Checked {
 /// given slopes (Hermite), or the piecewise linear one without slopes: the
 /// shape a beam element (a rod element) has between its nodes.
 pub fn interpolate(xs: &[f64], values: &[f64], slopes: Option<&[f64]>, x: f64) -> f64 {
-    let k = segment(xs, x);
-    let (a, b) = (xs[k], xs[k + 1]);
-    let h = b - a;
-    let t = (x - a) / h;
+    derivative(xs, values, slopes, x, 0)
+}
+
+/// The k-th derivative (k = 0, 1, 2) at x of [`interpolate`]'s function.
+pub fn derivative(xs: &[f64], values: &[f64], slopes: Option<&[f64]>, x: f64, k: usize) -> f64 {
+    let i = segment(xs, x);
+    let h = xs[i + 1] - xs[i];
+    let t = (x - xs[i]) / h;
     match slopes {
-        None => values[k] + t * (values[k + 1] - values[k]),
+        None => [values[i] + t * (values[i + 1] - values[i]), (values[i + 1] - values[i]) / h, 0.0][k.min(2)],
         Some(d) => {
-            let (t2, t3) = (t * t, t * t * t);
-            let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
-            let h10 = t3 - 2.0 * t2 + t;
-            let h01 = -2.0 * t3 + 3.0 * t2;
-            let h11 = t3 - t2;
-            h00 * values[k] + h10 * h * d[k] + h01 * values[k + 1] + h11 * h * d[k + 1]
+            let [h00, h10, h01, h11] = hermite(t, k);
+            (h00 * values[i] + h10 * h * d[i] + h01 * values[i + 1] + h11 * h * d[i + 1]) / h.powi(k as i32)
         }
+    }
+}
+
+/// The cubic Hermite functions' k-th derivatives in t ∈ [0, 1]: of the
+/// start value, start slope, end value and end slope (slopes per unit t).
+pub fn hermite(t: f64, k: usize) -> [f64; 4] {
+    let t2 = t * t;
+    match k {
+        0 => [2.0 * t2 * t - 3.0 * t2 + 1.0, t2 * t - 2.0 * t2 + t, -2.0 * t2 * t + 3.0 * t2, t2 * t - t2],
+        1 => [6.0 * t2 - 6.0 * t, 3.0 * t2 - 4.0 * t + 1.0, -6.0 * t2 + 6.0 * t, 3.0 * t2 - 2.0 * t],
+        _ => [12.0 * t - 6.0, 6.0 * t - 4.0, -12.0 * t + 6.0, 6.0 * t - 2.0],
     }
 }
 

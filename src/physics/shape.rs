@@ -1,10 +1,12 @@
 //! One mode shape φ(x̄) on x̄ = x/L, whichever way it was computed: the
 //! closed-form cantilever or twist mode of the uniform clamped boom, or a
-//! numerical mode of any other. Everything the modal basis needs of a
+//! numerical mode of any other, or a mode given at stations by a modal
+//! model file. Everything the modal basis needs of a
 //! shape is asked here, and only here do the kinds differ.
 
 use crate::physics::fe::ElementMode;
 use crate::physics::modes::ModeShape;
+use crate::physics::sampled::SampledMode;
 use std::f64::consts::{PI, SQRT_2};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -15,6 +17,8 @@ pub enum Shape {
     Twist(f64),
     /// A mode of the element model, with the boom's mass law ρ(x̄).
     Numerical(ElementMode),
+    /// A mode given at stations (a modal model file's), with its mass law.
+    Sampled(SampledMode),
 }
 
 impl Shape {
@@ -24,6 +28,7 @@ impl Shape {
             Shape::Cantilever(s) => s.value(x),
             Shape::Twist(b) => SQRT_2 * (b * x).sin(),
             Shape::Numerical(s) => s.derivative(0, x),
+            Shape::Sampled(s) => s.derivative(0, x),
         }
     }
 
@@ -33,6 +38,7 @@ impl Shape {
             Shape::Cantilever(s) => s.derivative(1, x),
             Shape::Twist(b) => SQRT_2 * b * (b * x).cos(),
             Shape::Numerical(s) => s.derivative(1, x),
+            Shape::Sampled(s) => s.derivative(1, x),
         }
     }
 
@@ -42,6 +48,7 @@ impl Shape {
             Shape::Cantilever(s) => s.derivative(2, x),
             Shape::Twist(b) => -SQRT_2 * b * b * (b * x).sin(),
             Shape::Numerical(s) => s.derivative(2, x),
+            Shape::Sampled(s) => s.derivative(2, x),
         }
     }
 
@@ -51,6 +58,7 @@ impl Shape {
             Shape::Cantilever(s) => s.integral(a, b),
             Shape::Twist(beta) => SQRT_2 * ((beta * a).cos() - (beta * b).cos()) / beta,
             Shape::Numerical(s) => s.integrate(a, b, false, |_| 1.0),
+            Shape::Sampled(s) => s.integrate(a, b, |_| 1.0),
         }
     }
 
@@ -64,6 +72,7 @@ impl Shape {
                 0.25 * PI * SQRT_2 * (sinc(PI - b) - sinc(PI + b))
             }
             Shape::Numerical(s) => s.integrate(0.0, 1.0, true, |x| 0.5 * PI * (PI * x).sin()),
+            Shape::Sampled(s) => s.integrate(0.0, 1.0, |x| 0.5 * PI * (PI * x).sin()),
         }
     }
 
@@ -72,6 +81,7 @@ impl Shape {
         match self {
             Shape::Cantilever(_) | Shape::Twist(_) => self.integral(s, 1.0),
             Shape::Numerical(m) => m.integrate(s, 1.0, false, |x| m.elements.density(x)),
+            Shape::Sampled(m) => m.integrate(s, 1.0, |x| m.grid.density.value(x)),
         }
     }
 
@@ -87,6 +97,7 @@ impl Shape {
             // √2 [−(x̄ − s) cos βx̄/β + sin βx̄/β²]_s^1
             Shape::Twist(b) => SQRT_2 * (-(1.0 - s) * b.cos() / b + (b.sin() - (b * s).sin()) / (b * b)),
             Shape::Numerical(m) => m.integrate(s, 1.0, false, |x| (x - s) * m.elements.density(x)),
+            Shape::Sampled(m) => m.integrate(s, 1.0, |x| (x - s) * m.grid.density.value(x)),
         }
     }
 }

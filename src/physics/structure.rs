@@ -242,22 +242,8 @@ impl Structure {
                 .collect::<Result<_, _>>()?;
             monomial(&samples, &values)
         };
-        let masses = self
-            .masses
-            .iter()
-            .filter(|m| m.is_present())
-            .map(|m| match operator {
-                Operator::Bending => Lumped {
-                    station: m.station / length,
-                    mass: m.mass / (scale.mass * length),
-                    rotary: m.inertia(plane) / (scale.mass * length.powi(3)),
-                },
-                Operator::Torsion => {
-                    Lumped { station: m.station / length, mass: m.inertia(plane) / (scale.mass * length), rotary: 0.0 }
-                }
-            })
-            .filter(|m| m.mass > 0.0 || m.rotary > 0.0)
-            .collect();
+        let density = Density::polynomial(density);
+        let masses = lumped(&self.masses, plane, scale.mass, length);
         let compliance = self.compliance(plane);
         // k̄ = k L/EI in bending (w′ = (1/L) dw/dx̄); k̄ = k L/GJ in torsion.
         let root_spring = (compliance > 0.0).then(|| length / (compliance * scale.stiffness));
@@ -274,6 +260,7 @@ impl Structure {
             scale,
             masses,
             root_spring,
+            stress_table: None,
         })
     }
 }
@@ -345,14 +332,37 @@ impl Structure {
         let reference = &planes[0].1;
         let (m_ref, length) = (reference.scale.mass, reference.reference.length);
         let coupled = planes.len() > 1;
-        let offsets = self
-            .masses
-            .iter()
-            .filter(|m| coupled && m.is_offset())
-            .map(|m| Offset { station: m.station / length, mass: m.mass / (m_ref * length), y: m.y, z: m.z })
-            .collect();
+        let offsets = if coupled { offsets(&self.masses, m_ref, length) } else { Vec::new() };
         Ok(FamilyLayout { planes, offsets })
     }
+}
+
+/// `plane`'s view of the masses present, in units of the scale `mass` per
+/// length and the length L: mass and rotary inertia in bending (about the
+/// axis through the station, the offset's parallel-axis term included),
+/// the roll inertia in place of the mass in torsion.
+pub fn lumped(masses: &[PointMass], plane: Plane, mass: f64, length: f64) -> Vec<Lumped> {
+    masses
+        .iter()
+        .filter(|m| m.is_present())
+        .map(|m| match plane.operator() {
+            Operator::Bending => Lumped {
+                station: m.station / length,
+                mass: m.mass / (mass * length),
+                rotary: m.inertia(plane) / (mass * length.powi(3)),
+            },
+            Operator::Torsion => {
+                Lumped { station: m.station / length, mass: m.inertia(plane) / (mass * length), rotary: 0.0 }
+            }
+        })
+        .filter(|m| m.mass > 0.0 || m.rotary > 0.0)
+        .collect()
+}
+
+/// The masses off the axis, in units of the reference mass per length `m_ref` and L.
+pub fn offsets(masses: &[PointMass], m_ref: f64, length: f64) -> Vec<Offset> {
+    let off = masses.iter().filter(|m| m.is_offset());
+    off.map(|m| Offset { station: m.station / length, mass: m.mass / (m_ref * length), y: m.y, z: m.z }).collect()
 }
 
 /// Coefficients c of Σ cᵢ xⁱ through the points (xs, ys), by Newton's divided differences.
@@ -415,19 +425,57 @@ pub struct Layout {
     pub operator: Operator,
     /// The tapered boom's geometry; None for a uniform one (ρ = κ = 1).
     geometry: Option<BoomGeometry>,
-    /// ρ(x̄) = Σ density[i] x̄ⁱ.
-    pub density: Vec<f64>,
+    pub density: Density,
     /// The root section (the equivalent uniform one when untapered).
     pub reference: Section,
     pub scale: Scale,
     pub masses: Vec<Lumped>,
     pub root_spring: Option<f64>,
+    /// A modal model file's stress per load at its stations, instead of the
+    /// section formulas: (stations x̄, values), values None when the file has
+    /// no section.
+    pub stress_table: Option<(Vec<f64>, Option<Vec<f64>>)>,
 }
 
 impl Layout {
+    /// The layout of a modal model file's plane: mass per length ρ(x̄) (in
+    /// units of `scale.mass`), lumped masses and the stress per load from
+    /// its tables; `reference` carries L and what the file gives of the root section.
+    pub fn tabulated(
+        operator: Operator,
+        reference: Section,
+        scale: Scale,
+        density: Density,
+        masses: Vec<Lumped>,
+        stress_table: (Vec<f64>, Option<Vec<f64>>),
+    ) -> Layout {
+        let stress_table = Some(stress_table);
+        Layout { operator, geometry: None, density, reference, scale, masses, root_spring: None, stress_table }
+    }
+
     /// ρ(x̄).
     pub fn density(&self, x: f64) -> f64 {
-        self.density.iter().rev().fold(0.0, |acc, c| acc * x + c)
+        self.density.value(x)
+    }
+
+    /// The stress per load at x̄: bottom-fibre strain per bending moment,
+    /// (D/2)/EI [1/(N·m)], or the shear stress per torque [1/m³] (Bredt's
+    /// 1/(2Aδ), A = πD²/4, for the parametric boom of skin `skin`); NaN where
+    /// a model file has no section.
+    pub fn stress_per_load(&self, x: f64, skin: f64) -> Result<f64, ParamError> {
+        if let Some((stations, values)) = &self.stress_table {
+            return Ok(values
+                .as_ref()
+                .map_or(f64::NAN, |v| crate::physics::model_file::interpolate(stations, v, None, x)));
+        }
+        let section = match &self.geometry {
+            Some(g) => g.tapered_section(x)?,
+            None => self.reference.clone(),
+        };
+        Ok(match self.operator {
+            Operator::Bending => 0.5 * section.diameter / Scale::of(&section, Operator::Bending).stiffness,
+            Operator::Torsion => 1.0 / (2.0 * std::f64::consts::PI / 4.0 * section.diameter * section.diameter * skin),
+        })
     }
 
     /// κ(x̄), from the section formulas at that station: a polynomial of
@@ -451,7 +499,7 @@ impl Layout {
 
     /// ∫₀¹ ρ x̄ᵏ dx̄ + Σ μ x̄_jᵏ (+ Σ j for k = 2): the dimensionless moments.
     fn moment(&self, k: i32) -> f64 {
-        let distributed: f64 = self.density.iter().enumerate().map(|(i, c)| c / (i as f64 + f64::from(k) + 1.0)).sum();
+        let distributed = self.density.moment(k);
         let lumped: f64 = self.masses.iter().map(|m| m.mass * m.station.powi(k)).sum();
         let rotary: f64 = if k == 2 { self.masses.iter().map(|m| m.rotary).sum() } else { 0.0 };
         distributed + lumped + rotary
@@ -463,5 +511,72 @@ impl Layout {
         let l = self.reference.length;
         let scale = self.scale.mass * l;
         [scale * self.moment(0), scale * l * self.moment(1), scale * l * l * self.moment(2)]
+    }
+}
+
+/// A mass law ρ(x̄) on [0, 1]: a polynomial on each piece (one piece for the
+/// parametric boom's section laws; a linear one between each pair of a
+/// model file's stations).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Density {
+    /// Piece ends, 0 = ends[0] < … < ends[n] = 1.
+    ends: Vec<f64>,
+    /// Σ cᵢ x̄ⁱ on each piece, in x̄ itself.
+    pieces: Vec<Vec<f64>>,
+}
+
+impl Density {
+    /// One polynomial on all of [0, 1].
+    pub fn polynomial(coefficients: Vec<f64>) -> Density {
+        Density { ends: vec![0.0, 1.0], pieces: vec![coefficients] }
+    }
+
+    /// Linear between `values` at the stations `xs` (x̄, from 0 to 1).
+    pub fn linear(xs: &[f64], values: &[f64]) -> Density {
+        let pieces = xs
+            .windows(2)
+            .zip(values.windows(2))
+            .map(|(x, v)| {
+                let slope = (v[1] - v[0]) / (x[1] - x[0]);
+                vec![v[0] - slope * x[0], slope]
+            })
+            .collect();
+        Density { ends: xs.to_vec(), pieces }
+    }
+
+    /// ρ(x̄).
+    pub fn value(&self, x: f64) -> f64 {
+        let piece = &self.pieces[crate::physics::model_file::segment(&self.ends, x)];
+        piece.iter().rev().fold(0.0, |acc, c| acc * x + c)
+    }
+
+    /// ∫₀¹ ρ x̄ᵏ dx̄.
+    pub fn moment(&self, k: i32) -> f64 {
+        let mut sum = 0.0;
+        for (w, piece) in self.ends.windows(2).zip(&self.pieces) {
+            let (a, b) = (w[0], w[1]);
+            sum += piece
+                .iter()
+                .enumerate()
+                .map(|(i, c)| {
+                    let n = i as i32 + k + 1;
+                    c * (b.powi(n) - a.powi(n)) / f64::from(n)
+                })
+                .sum::<f64>();
+        }
+        sum
+    }
+
+    /// ∫_a^b f(x̄, ρ(x̄)) dx̄ by `rule` on each piece: exact when f is a
+    /// polynomial of the rule's degree on every piece.
+    pub fn integrate(&self, rule: &gauss_quad::GaussLegendre, a: f64, b: f64, f: impl Fn(f64, f64) -> f64) -> f64 {
+        let mut sum = 0.0;
+        for (w, piece) in self.ends.windows(2).zip(&self.pieces) {
+            let (lo, hi) = (w[0].max(a), w[1].min(b));
+            if hi > lo {
+                sum += rule.integrate(lo, hi, |x| f(x, piece.iter().rev().fold(0.0, |acc, c| acc * x + c)));
+            }
+        }
+        sum
     }
 }
