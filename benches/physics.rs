@@ -2,9 +2,12 @@
 //! all 20 strip loads every step, or the built-in rotor load; the same on
 //! the real boom (numerical modes), and the cost of computing its modes;
 //! a coupled basis (a fin off the axis): its modes, and its step against
-//! the number of modes.
+//! the number of modes; a modal model file: the cost of loading one, and
+//! its step against the number of modes.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
+use std::sync::Arc;
+use tailboom::physics::model_file::{ModalModel, Model};
 use tailboom::{Boom, BoomConfig, Loads, Plane, PointMass, Simulation};
 
 const H: f64 = 1e-3;
@@ -153,10 +156,50 @@ fn coupled(c: &mut Criterion) {
     group.finish();
 }
 
+/// A modal model file of `modes` modes a plane at `intervals` intervals (the fin boom's).
+fn model_text(modes: usize, intervals: usize) -> String {
+    let boom = Boom::new(fin(modes)).unwrap();
+    serde_json::to_string(&ModalModel::of_boom(&boom, "fin", intervals).unwrap()).unwrap()
+}
+
+/// A modal model file: the cost of reading one (parse and check, then the
+/// boom's basis from it) against its stations, and of a step of its boom
+/// against its modes.
+fn model_file(c: &mut Criterion) {
+    let mut group = c.benchmark_group("modes file");
+    for intervals in [50, 200, 800] {
+        let text = model_text(10, intervals);
+        group.bench_with_input(BenchmarkId::new("load 30 modes, stations", intervals + 1), &text, |b, text| {
+            b.iter(|| {
+                let model = Arc::new(Model::parse(black_box(text)).unwrap());
+                Boom::new(BoomConfig { model: Some(model), ..BoomConfig::default() }).unwrap()
+            })
+        });
+    }
+    group.finish();
+    let mut group = c.benchmark_group("step modes file");
+    for modes in [1, 4, 10] {
+        let model = Arc::new(Model::parse(&model_text(modes, 200)).unwrap());
+        group.bench_with_input(BenchmarkId::new("F_z, F_y, T_tip", 3 * modes), &model, |b, model| {
+            let mut s = Simulation::new(BoomConfig { model: Some(model.clone()), ..BoomConfig::default() }).unwrap();
+            let mut k = 0.0;
+            b.iter(|| {
+                k += 1.0;
+                for p in Plane::ALL {
+                    s.plane_mut(p).set_point_loads(0.0, black_box(k));
+                }
+                s.step(H);
+                black_box(Plane::ALL.map(|p| s.plane(p).tip_deflection()))
+            })
+        });
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().warm_up_time(std::time::Duration::from_millis(500))
         .measurement_time(std::time::Duration::from_secs(2));
-    targets = steps, real_boom_modes, three_axes, coupled
+    targets = steps, real_boom_modes, three_axes, coupled, model_file
 }
 criterion_main!(benches);

@@ -176,3 +176,48 @@ fn a_files_modes_are_one_family_counted_in_the_plane_of_most_energy() {
     }
     assert!((boom.total_mass() - parametric.total_mass()).abs() <= 1e-12 * parametric.total_mass());
 }
+
+/// pyNastran's `beam_modes` (a 10 in steel rod, clamped, a CONM2 at the tip)
+/// as `scripts/import-nastran.sh` writes it from the OP2.
+fn nastran() -> BoomConfig {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/nastran/beam_modes.json");
+    let model = Model::parse(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let mut config =
+        BoomConfig { model: Some(Arc::new(model)), start: tailboom::boom::Start::Static, ..BoomConfig::default() };
+    config.gauges = [0.0254, 0.0635, 0.127, 0.2032];
+    config
+}
+
+#[test]
+fn nastrans_modes_hold_a_static_tip_load_as_the_beam_does() {
+    // Force summation is exact in statics whatever the modes kept: the root
+    // carries F and F L. The deflection is the modes' sum: Timoshenko's
+    // FL³/3EI (1 + 3EI/(κGAL²)) (the deck's PBARL ROD carries shear
+    // flexibility; E = 3.0e7, G = 1.1628e7 psi, r/L = 0.1, Cowper's κ for a
+    // solid circle), short of it by the four bending modes' truncation
+    // (the uniform cantilever's: 0.99939).
+    let force = 100.0;
+    let mut sim = Simulation::new(nastran()).unwrap();
+    sim.plane_mut(Plane::Vertical).set_point_loads(0.0, force);
+    sim.apply_start().unwrap();
+    let model = sim.boom().config.model.clone().unwrap();
+    let (l, ei) = (model.file.length, model.file.section.as_ref().unwrap().EI_z[0]);
+    let v = sim.plane(Plane::Vertical);
+    let r = v.root_loads();
+    assert!((r.shear - force).abs() <= 1e-9 * force, "root shear {}", r.shear);
+    assert!((r.moment - force * l).abs() <= 1e-9 * force * l, "root moment {}", r.moment);
+    let (e, g, r_over_l) = (3.0e7, 1.1628e7, 0.1);
+    let nu = e / (2.0 * g) - 1.0;
+    let kappa = 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu);
+    let shear = 3.0 * e * r_over_l * r_over_l / (4.0 * kappa * g);
+    let beam = force * l.powi(3) / (3.0 * ei) * (1.0 + shear);
+    let ratio = v.tip_deflection() / beam;
+    assert!((ratio - 0.99939).abs() < 5e-4, "tip deflection {} of Timoshenko's {beam}: {ratio}", v.tip_deflection());
+    for g in 0..GAUGES {
+        let x = sim.boom().config.gauges[g];
+        let want = force * (l - x);
+        assert!((v.gauge_moment(g) - want).abs() <= 1e-9 * force * l, "gauge {g}: {} for {want}", v.gauge_moment(g));
+    }
+    // The lateral plane and the twist carry nothing.
+    assert!(sim.plane(Plane::Torsion).tip_deflection().abs() < 1e-12);
+}
