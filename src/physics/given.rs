@@ -140,7 +140,7 @@ fn shares(parts: &[SampledMode; 3], family: &FamilyLayout) -> Vec<f64> {
         .iter()
         .zip(&family.planes)
         .map(|(part, (_, layout))| {
-            let own = part.integrate(0.0, 1.0, |x| layout.density(x) * part.derivative(0, x));
+            let own = part.mass_norm();
             let lumped = layout.masses.iter().map(|m| {
                 m.mass * part.derivative(0, m.station).powi(2) + m.rotary * part.derivative(1, m.station).powi(2)
             });

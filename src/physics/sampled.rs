@@ -3,17 +3,17 @@
 //! has (cubic, from the values and slopes) or a rod element (linear, from
 //! the values alone).
 
-use crate::physics::model_file::{derivative, hermite};
+use crate::physics::model_file::{derivative, hermite, segment};
 use crate::physics::structure::Density;
 use gauss_quad::GaussLegendre;
 use std::sync::Arc;
 
-/// Gauss points per segment: exact for a cubic shape times a linear mass
-/// law times a linear weight (degree 5), and to round-off for the half
-/// sine over a segment.
-const POINTS: usize = 6;
+/// Gauss points per segment: exact to degree 7 (a cubic shape squared times
+/// a linear mass law), and to round-off for the half sine over a segment.
+const POINTS: usize = 4;
 
-/// The stations x̄ of a plane and its mass law, shared by all its modes.
+/// The stations x̄ of a plane and its mass law (linear on each of their
+/// segments), shared by all its modes.
 #[derive(Debug)]
 pub struct Grid {
     pub stations: Vec<f64>,
@@ -29,7 +29,7 @@ impl PartialEq for Grid {
 
 impl Grid {
     pub fn new(stations: Vec<f64>, density: Density) -> Grid {
-        Grid { stations, density, rule: GaussLegendre::new(POINTS).expect("6 points") }
+        Grid { stations, density, rule: GaussLegendre::new(POINTS).expect("4 points") }
     }
 }
 
@@ -52,12 +52,25 @@ impl SampledMode {
         derivative(&self.grid.stations, &self.values, self.slopes.as_deref(), x, k)
     }
 
-    /// ∫_a^b g(x̄) φ(x̄) dx̄, segment by segment.
-    pub fn integrate(&self, a: f64, b: f64, g: impl Fn(f64) -> f64) -> f64 {
+    /// ∫_a^b g(x̄) φ(x̄) dx̄, times the mass law ρ(x̄) when `weighted`.
+    pub fn integrate(&self, a: f64, b: f64, weighted: bool, g: impl Fn(f64) -> f64) -> f64 {
+        let density = &self.grid.density;
+        self.fold(a, b, |x, i, phi| if weighted { density.on_piece(i, x) * g(x) * phi } else { g(x) * phi })
+    }
+
+    /// ∫₀¹ ρ φ² dx̄: its share of the generalised mass from the mass per length.
+    pub fn mass_norm(&self) -> f64 {
+        let density = &self.grid.density;
+        self.fold(0.0, 1.0, |x, i, phi| density.on_piece(i, x) * phi * phi)
+    }
+
+    /// ∫_a^b f(x̄, segment, φ(x̄)) dx̄, segment by segment.
+    fn fold(&self, a: f64, b: f64, f: impl Fn(f64, usize, f64) -> f64) -> f64 {
         let xs = &self.grid.stations;
         let (v, d) = (&self.values, self.slopes.as_deref());
+        let (first, last) = (segment(xs, a), segment(xs, b));
         let mut sum = 0.0;
-        for i in 0..xs.len() - 1 {
+        for i in first..=last {
             let (lo, hi) = (xs[i].max(a), xs[i + 1].min(b));
             if hi <= lo {
                 continue;
@@ -72,7 +85,7 @@ impl SampledMode {
                     }
                     None => v[i] + t * (v[i + 1] - v[i]),
                 };
-                g(x) * phi
+                f(x, i, phi)
             });
         }
         sum

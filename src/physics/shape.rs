@@ -58,7 +58,7 @@ impl Shape {
             Shape::Cantilever(s) => s.integral(a, b),
             Shape::Twist(beta) => SQRT_2 * ((beta * a).cos() - (beta * b).cos()) / beta,
             Shape::Numerical(s) => s.integrate(a, b, false, |_| 1.0),
-            Shape::Sampled(s) => s.integrate(a, b, |_| 1.0),
+            Shape::Sampled(s) => s.integrate(a, b, false, |_| 1.0),
         }
     }
 
@@ -72,7 +72,7 @@ impl Shape {
                 0.25 * PI * SQRT_2 * (sinc(PI - b) - sinc(PI + b))
             }
             Shape::Numerical(s) => s.integrate(0.0, 1.0, true, |x| 0.5 * PI * (PI * x).sin()),
-            Shape::Sampled(s) => s.integrate(0.0, 1.0, |x| 0.5 * PI * (PI * x).sin()),
+            Shape::Sampled(s) => s.integrate(0.0, 1.0, false, |x| 0.5 * PI * (PI * x).sin()),
         }
     }
 
@@ -81,7 +81,7 @@ impl Shape {
         match self {
             Shape::Cantilever(_) | Shape::Twist(_) => self.integral(s, 1.0),
             Shape::Numerical(m) => m.integrate(s, 1.0, false, |x| m.elements.density(x)),
-            Shape::Sampled(m) => m.integrate(s, 1.0, |x| m.grid.density.value(x)),
+            Shape::Sampled(m) => m.integrate(s, 1.0, true, |_| 1.0),
         }
     }
 
@@ -97,7 +97,7 @@ impl Shape {
             // √2 [−(x̄ − s) cos βx̄/β + sin βx̄/β²]_s^1
             Shape::Twist(b) => SQRT_2 * (-(1.0 - s) * b.cos() / b + (b.sin() - (b * s).sin()) / (b * b)),
             Shape::Numerical(m) => m.integrate(s, 1.0, false, |x| (x - s) * m.elements.density(x)),
-            Shape::Sampled(m) => m.integrate(s, 1.0, |x| (x - s) * m.grid.density.value(x)),
+            Shape::Sampled(m) => m.integrate(s, 1.0, true, |x| x - s),
         }
     }
 }

@@ -546,8 +546,12 @@ impl Density {
 
     /// ρ(x̄).
     pub fn value(&self, x: f64) -> f64 {
-        let piece = &self.pieces[crate::physics::model_file::segment(&self.ends, x)];
-        piece.iter().rev().fold(0.0, |acc, c| acc * x + c)
+        self.on_piece(crate::physics::model_file::segment(&self.ends, x), x)
+    }
+
+    /// ρ(x̄) on piece `i`.
+    pub fn on_piece(&self, i: usize, x: f64) -> f64 {
+        self.pieces[i].iter().rev().fold(0.0, |acc, c| acc * x + c)
     }
 
     /// ∫₀¹ ρ x̄ᵏ dx̄.
