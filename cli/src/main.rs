@@ -16,6 +16,7 @@ mod params;
 mod plot;
 mod progress;
 mod sample;
+mod shake;
 mod simulate;
 mod sweep;
 mod sweep_map;

@@ -1,14 +1,18 @@
 //! `tailboom modes`: natural frequencies with exact and paper roots and the
 //! cantilever mode shapes X_1…X_4 (the paper's Fig. 12); or, for a real
 //! boom (taper, masses, a flexible root: `--set`, `--params`), its
-//! numerical frequencies beside the bare boom's, and its mode shapes.
+//! numerical frequencies beside the bare boom's, and its mode shapes; or
+//! a modal model file's modes, and a shake test beside them (`--file`,
+//! `--test`: the `shake` module).
 
 use crate::beam::{configured, natural_frequency, roots_name, section};
 use crate::params::ParamArgs;
 use crate::plot::{self, Line, Panel, SeriesLabelPosition, PALETTE};
+use crate::shake;
 use crate::{BeamArgs, OutArgs};
 use anyhow::{anyhow, bail, Result};
 use clap::Args;
+use std::path::PathBuf;
 use tailboom::modes::root;
 use tailboom::{Boom, BoomConfig, Plane, Roots, MAX_MODES};
 
@@ -23,9 +27,20 @@ pub struct ModesArgs {
     #[command(flatten)]
     params: ParamArgs,
     /// Also write the boom as a modal model file (docs/modes-file.md): its stations, mass,
-    /// section and the modes the FMU keeps (nModes, nModesTorsion)
+    /// section and the modes the FMU keeps (nModes, nModesTorsion). With --file and --test: the
+    /// model with the shake test's frequencies and damping
     #[arg(long, value_name = "FILE.json")]
-    export: Option<std::path::PathBuf>,
+    export: Option<PathBuf>,
+    /// List a modal model file's modes (docs/modes-file.md) instead of building a parametric boom
+    #[arg(long, value_name = "MODEL.json", conflicts_with_all = PARAMETRIC)]
+    file: Option<PathBuf>,
+    /// With --file: a shake test (CSV of mode, frequency_hz, damping and shape columns such as
+    /// w@1.5), paired with the model's modes by MAC and shown beside them
+    #[arg(long, value_name = "TEST.csv", requires = "file")]
+    test: Option<PathBuf>,
+    /// With --test: the least MAC at which a pair takes the test's frequency and damping
+    #[arg(long, default_value_t = shake::MIN_MAC, value_name = "MAC", requires = "test")]
+    min_mac: f64,
     /// Equal intervals of [0, L] that --export writes the shapes at (each mass's station joins them)
     #[arg(long, default_value_t = crate::export::INTERVALS, value_name = "N")]
     intervals: usize,
@@ -33,7 +48,13 @@ pub struct ModesArgs {
     out: OutArgs,
 }
 
+/// What builds and draws a parametric boom, which --file replaces.
+const PARAMETRIC: [&str; 8] = ["variant", "gamma", "exact_roots", "modes", "params", "set", "intervals", "out"];
+
 pub fn run(args: &ModesArgs) -> Result<()> {
+    if let Some(file) = &args.file {
+        return shake::run(file, args.test.as_deref(), args.export.as_deref(), args.min_mac);
+    }
     if !(1..=MAX_MODES).contains(&args.modes) {
         bail!("--modes {}: the FMU keeps 1…{MAX_MODES} modes", args.modes);
     }
