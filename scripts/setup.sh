@@ -27,4 +27,10 @@ if [ "${1:-}" = "--python" ]; then
     .venv/bin/pip install -q --upgrade pip
     .venv/bin/pip install -q -r tests/python/requirements.txt
   fi
+  # pyuff reads a shake test's UFF file (scripts/uff_to_csv.py); pinned as the masters are
+  pyuff="pyuff==2.5.8"
+  if ! .venv/bin/python -c "import importlib.metadata as m; assert m.version('pyuff') == '${pyuff#*==}'" 2>/dev/null; then
+    echo "setup: installing $pyuff in .venv"
+    .venv/bin/pip install -q "$pyuff"
+  fi
 fi
