@@ -334,7 +334,7 @@ fn print_modes(model: &ModalModel, file: &str) {
         model.modes.len()
     );
     println!("  source: {}", model.source);
-    println!("\n  mode      f [Hz]    damping  gen. mass [kg]  most kinetic energy");
+    println!("\n  mode      f [Hz]    damping       gen. mass  most kinetic energy");
     for (k, m) in model.modes.iter().enumerate() {
         let (f, z, gm, p) = (m.frequency_hz, damping(m.damping), m.generalised_mass, plane(model, m));
         println!("  {:>4}  {f:>10.4}  {z:>9}  {gm:>14.5e}  {p}", k + 1);
