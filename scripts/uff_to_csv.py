@@ -7,7 +7,8 @@ Reads, through pyuff, the node coordinates (dataset 15, or 2411) and the mode
 shapes (dataset 55, one record per mode), and writes one row per mode:
 mode, frequency_hz, damping, then w@x (from r3, z), v@x (from r2, y) and, when
 the records carry rotations, phi@x (from r4, about x) for each node, x being
-the node's x coordinate. The coordinates must be in the boom frame (x along
+the node's x coordinate; a column that is 0 in every mode is left out (UFF
+writes 0 for what was not measured). The coordinates must be in the boom frame (x along
 the axis from the root, y lateral, z up) and in m; --scale multiplies the
 coordinates and the translations (0.001 for a file in mm), not the rotations.
 Bad input: exit code 2 and one line on stderr naming the file and what is
@@ -126,21 +127,23 @@ def stations(path, nodes, rows, scale):
     return [(n, scaled(nodes[n], scale)) for n in by_x]
 
 
-def header(at_x, rotations):
-    columns = ["mode", "frequency_hz", "damping"]
-    for _, x in at_x:
-        columns += [f"w@{x!r}", f"v@{x!r}"] + ([f"phi@{x!r}"] if rotations else [])
-    return columns
+COMPONENTS = ("w", "v", "phi")
 
 
-def values(row, at_x, rotations):
-    """One mode's fields; a node the record leaves out is 0 (UFF: records of
-    all zeros need not appear)."""
-    number, f, zeta, shape = row
-    out = [number, repr(f), repr(zeta)]
-    for n, _ in at_x:
-        w, v, phi = shape.get(n, (0.0, 0.0, 0.0))
-        out += [repr(float(w)), repr(float(v))] + ([repr(float(phi or 0.0))] if rotations else [])
+def value(row, node, c):
+    """One component of one mode at a node: 0 where the record leaves the
+    node out (UFF: records of all zeros need not appear)."""
+    v = row[3].get(node, (0.0, 0.0, 0.0))[c]
+    return 0.0 if v is None else float(v)
+
+
+def columns(at_x, rows, rotations):
+    """(node, x, component) of each shape column: a component that is exactly 0
+    in every mode is left out, since UFF writes 0 for what was not measured
+    (a one-axis accelerometer's other axes, 6 values per node without gauges
+    for the rotations), and a 0 that is not measured would bias the MAC."""
+    kept = range(3 if rotations else 2)
+    out = [(n, x, c) for n, x in at_x for c in kept if any(value(row, n, c) != 0.0 for row in rows)]
     return out
 
 
@@ -158,13 +161,16 @@ def convert(uff_path, csv_path, scale):
     if len(set(has.values())) > 1:
         without = min(k for k, r in has.items() if not r)
         raise BadInput(f"{uff_path}: the file's set {without} has no rotations (r4) and other mode records do")
-    rotations = any(has.values())
+    shape_columns = columns(at_x, rows, any(has.values()))
+    if not shape_columns:
+        raise BadInput(f"{uff_path}: every mode shape is 0 at every node in y, z and about x")
     with open(csv_path, "w", newline="") as out:
         writer = csv.writer(out, lineterminator="\n")
-        writer.writerow(header(at_x, rotations))
+        writer.writerow(["mode", "frequency_hz", "damping"] + [f"{COMPONENTS[c]}@{x!r}" for _, x, c in shape_columns])
         for row in sorted(rows, key=lambda r: r[0]):
-            writer.writerow(values(row, at_x, rotations))
-    return len(rows), len(at_x), rotations
+            fields = [row[0], repr(row[1]), repr(row[2])] + [repr(value(row, n, c)) for n, _, c in shape_columns]
+            writer.writerow(fields)
+    return len(rows), shape_columns
 
 
 def main(argv=None):
@@ -177,12 +183,12 @@ def main(argv=None):
     try:
         if not (math.isfinite(args.scale) and args.scale > 0):
             raise BadInput(f"--scale {args.scale}: must be > 0")
-        modes, nodes, rotations = convert(args.uff, args.csv, args.scale)
+        modes, shape_columns = convert(args.uff, args.csv, args.scale)
     except BadInput as e:
         print(f"uff_to_csv: {e}", file=sys.stderr)
         return 2
-    what = "w, v and phi" if rotations else "w and v"
-    print(f"wrote {args.csv}: {modes} modes, {what} at {nodes} nodes")
+    count = {name: sum(1 for *_, c in shape_columns if COMPONENTS[c] == name) for name in COMPONENTS}
+    print(f"wrote {args.csv}: {modes} modes; w at {count['w']} nodes, v at {count['v']}, phi at {count['phi']}")
     return 0
 
 

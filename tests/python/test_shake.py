@@ -119,6 +119,29 @@ def test_a_uff_shake_test_updates_the_models_frequencies_and_damping(model, tmp_
     assert len(macs) == 8 and min(macs) > 0.999, p.stdout
 
 
+def test_what_was_not_measured_is_left_out(model, tmp_path):
+    """UFF writes 0 for the values a node did not measure: a one-axis (z)
+    accelerometer at the first station, no rotation gauges. Those columns
+    are not in the CSV, so that no 0 that was not measured weighs in a MAC."""
+    m_path, m = model
+    nodes, d15 = node_set()
+    sets = [d15]
+    for k, (j, f, z) in enumerate(MODES):
+        d55 = mode_set(m, k + 1, j, f, z, nodes)
+        d55["r2"][0], d55["r4"][:] = 0.0, 0.0
+        sets.append(d55)
+    write_uff(tmp_path / "t.uff", sets)
+    p = convert(tmp_path / "t.uff", tmp_path / "t.csv")
+    assert p.returncode == 0, p.stderr
+    assert "w at 6 nodes, v at 5, phi at 0" in p.stdout, p.stdout
+    header = (tmp_path / "t.csv").read_text().splitlines()[0].split(",")
+    assert header[3:6] == ["w@0.6", "w@1.2", "v@1.2"], header
+    assert not any(c.startswith("phi@") for c in header), header
+    p = run([cli(), "modes", "--file", str(m_path), "--test", str(tmp_path / "t.csv")])
+    assert p.returncode == 0, p.stderr
+    assert "MAC over 11 measured values: w at 6 stations, v at 5, phi at 0" in p.stdout, p.stdout
+
+
 def test_complex_modes_are_turned_real_and_take_the_eigenvalues_frequency_and_damping(model, tmp_path):
     m_path, m = model
     nodes, d15 = node_set()
