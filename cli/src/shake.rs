@@ -9,7 +9,10 @@
 use anyhow::{anyhow, bail, Context, Result};
 use csv::StringRecord;
 use std::path::Path;
+use tailboom::physics::basis::Found;
+use tailboom::physics::given::Given;
 use tailboom::physics::model_file::{interpolate, FileMode, ModalModel, Model};
+use tailboom::Plane;
 
 /// The least MAC at which a pair takes the test's values (`--min-mac`):
 /// below it the shapes do not say that the two are one mode.
@@ -287,38 +290,15 @@ fn describe_order(order: &[usize]) -> String {
     format!("re-sorted by frequency: the model's modes {}", numbers.join(" "))
 }
 
-/// Each plane's share of a mode's kinetic energy with the file's mass: ∫m w²,
-/// ∫m v², ∫I_p φ² (trapezoidal over the stations), and each lumped mass's
-/// m w², m v² and (Jx + m(y² + z²)) φ². The offsets' coupling terms are left
-/// out: this names the plane a mode lives in; it is no energy balance.
-fn shares(model: &ModalModel, mode: &FileMode) -> Option<[f64; 3]> {
-    let x = &model.stations;
-    let integral = |density: &Option<Vec<f64>>, f: &[f64]| {
-        let Some(m) = density else { return 0.0 };
-        (0..x.len() - 1).map(|k| 0.5 * (x[k + 1] - x[k]) * (m[k] * f[k] * f[k] + m[k + 1] * f[k + 1] * f[k + 1])).sum()
+/// Each mode's plane, as the FMU counts it: the one with the largest share of
+/// its kinetic energy with the file's mass, and that share.
+fn planes(model: &ModalModel) -> Vec<String> {
+    let given = Given::new(model);
+    let plane = |m: &Found| match m.shares.get(m.side) {
+        Some(s) if s.is_finite() => format!("{} ({:.1} %)", Plane::ALL[m.side].name(), 100.0 * s),
+        _ => "–".into(),
     };
-    let mut e = [
-        integral(&model.mass.distributed, &mode.w),
-        integral(&model.mass.distributed, &mode.v),
-        integral(&model.mass.polar, &mode.phi),
-    ];
-    for m in &model.mass.lumped {
-        let w = interpolate(x, &mode.w, Some(&mode.w_slope), m.x);
-        let v = interpolate(x, &mode.v, Some(&mode.v_slope), m.x);
-        let phi = interpolate(x, &mode.phi, mode.phi_slope.as_deref(), m.x);
-        e[0] += m.mass * w * w;
-        e[1] += m.mass * v * v;
-        e[2] += (m.polar + m.mass * (m.y * m.y + m.z * m.z)) * phi * phi;
-    }
-    let total: f64 = e.iter().sum();
-    (total > 0.0).then(|| e.map(|v| v / total))
-}
-
-fn plane(model: &ModalModel, mode: &FileMode) -> String {
-    let Some(s) = shares(model, mode) else { return "–".into() };
-    let names = ["vertical bending", "lateral bending", "torsion"];
-    let k = (0..3).max_by(|&a, &b| s[a].total_cmp(&s[b])).unwrap_or(0);
-    format!("{} ({:.1} %)", names[k], 100.0 * s[k])
+    given.modes.iter().map(plane).collect()
 }
 
 fn damping(z: Option<f64>) -> String {
@@ -335,8 +315,8 @@ fn print_modes(model: &ModalModel, file: &str) {
     );
     println!("  source: {}", model.source);
     println!("\n  mode      f [Hz]    damping       gen. mass  most kinetic energy");
-    for (k, m) in model.modes.iter().enumerate() {
-        let (f, z, gm, p) = (m.frequency_hz, damping(m.damping), m.generalised_mass, plane(model, m));
+    for (k, (m, p)) in model.modes.iter().zip(planes(model)).enumerate() {
+        let (f, z, gm) = (m.frequency_hz, damping(m.damping), m.generalised_mass);
         println!("  {:>4}  {f:>10.4}  {z:>9}  {gm:>14.5e}  {p}", k + 1);
     }
 }
@@ -353,46 +333,32 @@ fn print_pairs(model: &ModalModel, test: &Test, pairs: &[Pair], min_mac: f64) {
     println!("\nModel beside shake test {} ({how}; a pair applies at MAC >= {min_mac}):", test.name);
     println!("\n  model   f model [Hz]  test   f test [Hz]    Δf [%]  ζ model   ζ test      MAC");
     for (j, m) in model.modes.iter().enumerate() {
-        let (f, z) = (m.frequency_hz, damping(m.damping));
-        let Some(p) = pairs.iter().find(|p| p.model == j) else {
-            println!(
-                "  {:>5}  {f:>13.4}  {:>4}  {:>12}  {:>8}  {z:>7}  {:>7}  {:>7}  not in the test: model values kept",
-                j + 1,
-                "–",
-                "–",
-                "–",
-                "–",
-                "–"
-            );
-            continue;
-        };
-        let t = &test.modes[p.test];
-        let mac = p.mac.map_or("–".into(), |m| format!("{m:.4}"));
-        let note = if p.applied(min_mac) {
-            String::new()
-        } else {
-            format!("  MAC < {min_mac}: not applied, model values kept")
-        };
-        let df = 100.0 * (t.frequency_hz - f) / f;
-        println!(
-            "  {:>5}  {f:>13.4}  {:>4}  {:>12.4}  {df:>+8.2}  {z:>7}  {:>7.4}  {mac:>7}{note}",
-            j + 1,
-            t.number,
-            t.frequency_hz,
-            t.damping
-        );
+        let pair = pairs.iter().find(|p| p.model == j).map(|p| (p, &test.modes[p.test]));
+        println!("{}", pair_row(j, m, pair, min_mac));
     }
     let unpaired = test.modes.iter().enumerate().filter(|(t, _)| !pairs.iter().any(|p| p.test == *t));
     for (_, mode) in unpaired {
-        println!(
-            "  test mode {} ({:.4} Hz): no model mode left to pair with, not applied",
-            mode.number, mode.frequency_hz
-        );
+        let (n, f) = (mode.number, mode.frequency_hz);
+        println!("  test mode {n} ({f:.4} Hz): no model mode left to pair with, not applied");
     }
-    let applied = pairs.iter().filter(|p| p.applied(min_mac)).count();
+    let (applied, all) = (pairs.iter().filter(|p| p.applied(min_mac)).count(), model.modes.len());
+    let kept = all - applied;
     println!(
-        "\n  {applied} of {} model modes take the test's frequency and damping; the other {} keep the model's",
-        model.modes.len(),
-        model.modes.len() - applied
+        "\n  {applied} of {all} model modes take the test's frequency and damping; the other {kept} keep the model's"
     );
+}
+
+/// Model mode j's row: beside its test mode, or dashes where it has none.
+fn pair_row(j: usize, m: &FileMode, pair: Option<(&Pair, &TestMode)>, min_mac: f64) -> String {
+    let (f, z) = (m.frequency_hz, damping(m.damping));
+    let model = format!("  {:>5}  {f:>13.4}", j + 1);
+    let Some((p, t)) = pair else {
+        let d = "–";
+        return format!("{model}  {d:>4}  {d:>12}  {d:>8}  {z:>7}  {d:>7}  {d:>7}  not in the test: model values kept");
+    };
+    let mac = p.mac.map_or("–".into(), |m| format!("{m:.4}"));
+    let note =
+        if p.applied(min_mac) { String::new() } else { format!("  MAC < {min_mac}: not applied, model values kept") };
+    let (n, ft, zt, df) = (t.number, t.frequency_hz, t.damping, 100.0 * (t.frequency_hz - f) / f);
+    format!("{model}  {n:>4}  {ft:>12.4}  {df:>+8.2}  {z:>7}  {zt:>7.4}  {mac:>7}{note}")
 }
