@@ -132,11 +132,15 @@ impl Reference {
             }
         };
         let sink = Box::new(|_, _: &str, message: &str| eprintln!("{message}"));
-        let mut inst = Instance::new("reference".into(), model, (Interface::CoSimulation, Version::Fmi2), sink, false);
+        // a variant's modal model file, if it has one, lies beside its defaults, as in resources/
+        let resources = defaults.parent().map(Path::to_path_buf);
+        let kind = (Interface::CoSimulation, Version::Fmi2);
+        let mut inst = Instance::new("reference".into(), model, kind, resources, sink, false);
         let vr = |name: &str| model.by_name(name).map(|v| v.vr).with_context(|| format!("no variable {name}"));
         let vrs: Vec<u32> = inputs.names.iter().map(|n| vr(n)).collect::<Result<_>>()?;
         let outputs = outputs.iter().map(|n| vr(n)).collect::<Result<_>>()?;
         let refused = |r: tailboom::fmi::instance::Refusal| anyhow::anyhow!("{}", r.message);
+        inst.read_start_file().map_err(refused)?;
         inst.setup_experiment(start, None).map_err(refused)?;
         inst.enter_initialization_mode().map_err(refused)?;
         inst.set_reals(&vrs, &inputs.at(start)).map_err(refused)?; // a static or periodic start is theirs

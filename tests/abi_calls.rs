@@ -566,9 +566,11 @@ fn unknown_value_references_are_refused() {
     fmu.logged(&["fmi2GetBoolean", "nModes"]);
     let mut s: fmi2String = null();
     assert_eq!(unsafe { fmi2GetString(fmu.c, &vr("E"), 1, &mut s) }, ERROR);
-    fmu.logged(&["fmi2GetString", "no String variables"]);
+    fmu.logged(&["fmi2GetString", "is E, of type Real, not String"]);
     assert_eq!(unsafe { fmi2SetString(fmu.c, &0, 1, &c"x".as_ptr()) }, ERROR);
-    fmu.logged(&["fmi2SetString", "no String variables"]);
+    fmu.logged(&["fmi2SetString", "is L, of type Real, not String"]);
+    assert_eq!(unsafe { fmi2GetBoolean(fmu.c, &vr("modes.file"), 1, &mut i) }, ERROR);
+    fmu.logged(&["fmi2GetBoolean", "is modes.file, of type String, not Boolean"]);
 
     // A set that fails on any element changes none of them.
     let vrs = [vr("F_z"), 123_456];

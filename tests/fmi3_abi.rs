@@ -525,7 +525,7 @@ fn what_tailboom_lacks_is_refused_by_name() {
         logged_error(&["fmi3SetFloat32", "unknown value reference 999999"]);
         let mut s: *const c_char = null();
         assert_eq!(fmi3GetString(c, &n_modes, 1, &mut s, 1), ERROR);
-        logged_error(&["fmi3GetString", "no String variables"]);
+        logged_error(&["fmi3GetString", "is nModes, of type Int32, not String"]);
         let mut clock = 0u8;
         assert_eq!(fmi3GetClock(c, &n_modes, 1, &mut clock), ERROR);
         logged_error(&["fmi3GetClock", "no clocks"]);

@@ -308,7 +308,7 @@ impl Model {
             phase: Phase::Instantiated,
             start: 0.0,
             time: 0.0,
-            values: table().iter().map(|v| v.start).collect(),
+            values: table().iter().map(|v| v.start.clone()).collect(),
             rates: vec![0.0; table().len()],
         }
     }
@@ -348,7 +348,7 @@ fn params_valid(values: &[Option<Value>]) -> bool {
     let key: Vec<(u32, u64)> = table()
         .iter()
         .filter(|v| matches!(v.role, Role::Parameter { .. }))
-        .filter_map(|v| values[v.vr as usize].map(|x| (v.vr, x.as_f64().to_bits())))
+        .filter_map(|v| values[v.vr as usize].as_ref().map(|x| (v.vr, x.as_f64().to_bits())))
         .collect();
     if let Some(known) = VALIDITY.with(|c| c.borrow().get(&key).copied()) {
         return known;
@@ -356,7 +356,7 @@ fn params_valid(values: &[Option<Value>]) -> bool {
     let mut config = BoomConfig::default();
     let mut ok = true;
     for var in table() {
-        if let (Role::Parameter { apply, .. }, Some(v)) = (var.role, values[var.vr as usize]) {
+        if let (Role::Parameter { apply, .. }, Some(v)) = (var.role, values[var.vr as usize].clone()) {
             ok &= apply(&mut config, v).is_ok();
         }
     }
@@ -468,7 +468,7 @@ impl<'a> Harness<'a> {
         ensure!(rates == m.rates, "rates {rates:?}, model {:?}", m.rates);
         for v in table() {
             if let Role::Input(input) = v.role {
-                let value = snap.values[v.vr as usize].map(Value::as_f64);
+                let value = snap.values[v.vr as usize].as_ref().map(Value::as_f64);
                 let held = input.load.of(&snap.loads[input.plane as usize]);
                 ensure!(value == Some(held), "{} value {value:?} is not the held load", v.name);
             }
@@ -895,8 +895,12 @@ fn check_read(m: &Model, vrs: &[u32], got: &[Value]) -> Checked {
     for (vr, value) in vrs.iter().zip(got) {
         match role(*vr) {
             Some(Role::Parameter { .. } | Role::Input(_)) => {
-                let expected = m.values[*vr as usize];
-                ensure!(expected == Some(*value), "{} read {value:?}, model {expected:?}", by_vr(*vr).unwrap().name);
+                let expected = &m.values[*vr as usize];
+                ensure!(
+                    *expected == Some(value.clone()),
+                    "{} read {value:?}, model {expected:?}",
+                    by_vr(*vr).unwrap().name
+                );
             }
             _ => {
                 if let Value::Real(x) = value {

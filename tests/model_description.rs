@@ -240,7 +240,8 @@ fn offsets_and_per_mode_damping_are_appended_parameters() {
             count += 1;
         }
     }
-    assert_eq!(first_new + 8 + count, table().len(), "nothing after them");
+    assert_eq!(first_new + 8 + count, table().len() - 1, "nothing after them but modes.file");
+    assert_eq!(table().last().unwrap().name, "modes.file");
     // FMI 3.0: the offsets scalars in metres, each family's damping one tunable array of 10.
     let xml3 = tailboom::fmi::model::TAIL_BOOM.description_xml3();
     let line = |name: &str| xml3.lines().find(|l| l.contains(&format!("<Float64 name=\"{name}\""))).expect(name);

@@ -724,12 +724,12 @@ fn vr_probes(p: &mut Vec<Probe>) {
         (
             "get-string",
             |i| unsafe { (i.api().fmi2GetString)(i.c, &0, 1, &mut null()) },
-            &["fmi2GetString", "no String variables"],
+            &["fmi2GetString", "is L, of type Real, not String"],
         ),
         (
             "set-string",
             |i| unsafe { (i.api().fmi2SetString)(i.c, &0, 1, &c"x".as_ptr()) },
-            &["fmi2SetString", "no String variables"],
+            &["fmi2SetString", "is L, of type Real, not String"],
         ),
         (
             "derivative-of-unknown",

@@ -110,6 +110,10 @@ pub fn configured(beam: &BeamArgs, params: &Params) -> Result<BoomConfig> {
                 "false" | "0" => false,
                 _ => bail!("{name} = {text:?}: not a boolean"),
             }),
+            // modes.file: these commands compute the parametric boom's modes
+            Kind::String => {
+                bail!("{name}: `modes` and `campbell` take no modal model file; `simulate` passes it to the FMU")
+            }
         };
         apply(&mut config, value).map_err(|e| anyhow!("{e}"))?;
     }

@@ -8,12 +8,17 @@ use super::model::Model;
 use super::readout;
 
 mod exchange;
+mod modes_file;
 use super::snapshot::Snapshot;
 use super::variables::{Kind, Load, Output, Role, Value, Variable};
 use crate::physics::boom::{BoomConfig, MAX_MODES};
 use crate::physics::load::Loads;
+use crate::physics::model_file::Model as ModalModel;
 use crate::physics::simulation::{Simulation, STATES};
 use crate::physics::structure::Plane;
+use std::ffi::CString;
+use std::path::PathBuf;
+use std::sync::Arc;
 
 /// FMI status codes (fmi2Status and fmi3Status alike).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -121,13 +126,30 @@ pub struct Instance {
     start_time: f64,
     /// The boom; rebuilt when parameters change before step mode.
     sim: Option<Simulation>,
+    /// The FMU's resources folder, where a modal model file is looked up first.
+    resources: Option<PathBuf>,
+    /// The modal model `modes.file` names, read and checked (None: the
+    /// parametric boom), and the one its start value names, read once at
+    /// instantiation for a reset to return to.
+    file: Option<Arc<ModalModel>>,
+    start_file: Option<Arc<ModalModel>>,
+    /// By value reference: whether the master set the variable since
+    /// instantiation or reset (a structure parameter set beside a modal
+    /// model file draws a warning).
+    set_by_master: Vec<bool>,
+    /// What the last GetString handed out: valid until the next one.
+    strings: Vec<CString>,
 }
 
 impl Instance {
+    /// A new instance of `model`; `resources`, the FMU's resources folder.
+    /// A model whose `modes.file` starts non-empty needs
+    /// [`Instance::read_start_file`] before use.
     pub fn new(
         name: String,
         model: &'static Model,
         (interface, version): (Interface, Version),
+        resources: Option<PathBuf>,
         log: LogSink,
         logging_on: bool,
     ) -> Instance {
@@ -145,6 +167,11 @@ impl Instance {
             rates: [Loads::default(); 3],
             start_time: 0.0,
             sim: None,
+            resources,
+            file: None,
+            start_file: None,
+            set_by_master: Vec::new(),
+            strings: Vec::new(),
         };
         inst.reset();
         inst
@@ -241,6 +268,7 @@ impl Instance {
         for w in &warnings {
             self.log(Status::Warning, w);
         }
+        self.report_model_file();
         Ok(())
     }
 
@@ -251,7 +279,9 @@ impl Instance {
 
     /// Back to the freshly instantiated state with start values.
     pub fn reset(&mut self) {
-        self.values = self.model.table().iter().map(|v| if v.start.is_some() { v.start } else { None }).collect();
+        self.values = self.model.table().iter().map(|v| v.start.clone()).collect();
+        self.file = self.start_file.clone();
+        self.set_by_master = vec![false; self.values.len()];
         self.loads = [Loads::default(); 3];
         self.rates = [Loads::default(); 3];
         self.start_time = 0.0;
@@ -262,7 +292,7 @@ impl Instance {
     /// The simulation, built from the current parameters when needed.
     fn simulation(&mut self) -> Outcome<&mut Simulation> {
         if self.sim.is_none() {
-            let mut sim = build(self.model, &self.values, self.start_time, &self.loads)?;
+            let mut sim = build(self.model, (&self.values, self.file.as_ref()), self.start_time, &self.loads)?;
             for plane in Plane::ALL {
                 sim.plane_mut(plane).set_load_rates(&self.rates[plane as usize]);
             }
@@ -322,10 +352,13 @@ impl Instance {
                 (Role::Derivative(i), _, Some(states)) => Value::Real(states.derivative(i)),
                 (Role::Calculated(d), Some(sim), _) => Value::Real(readout::derived(sim.boom(), d)),
                 (Role::Time, _, _) => Value::Real(self.time()),
-                _ => self.values[var.vr as usize].expect("parameters and inputs hold values"),
+                _ => self.values[var.vr as usize].clone().expect("parameters and inputs hold values"),
             };
+            // A modal model file may not give a calculated parameter (GJ without a
+            // section, say): it reads NaN.
+            let not_given = matches!(var.role, Role::Calculated(_)) && self.file.is_some();
             if let Value::Real(x) = value {
-                if !x.is_finite() {
+                if !x.is_finite() && !(not_given && x.is_nan()) {
                     return refuse(format!(
                         "{} = {x}: the model overflowed (parameters or inputs out of range)",
                         var.name
@@ -351,18 +384,27 @@ impl Instance {
         self.set(vrs, &values.iter().map(|x| Value::Real(*x)).collect::<Vec<_>>())
     }
 
-    /// Sets variables of one kind: all are checked before any is applied,
-    /// and a refused retuning rolls every value of the call back.
+    /// Sets variables of one kind: all are checked before any is applied
+    /// (a modal model file named is read and checked then), and a refused
+    /// retuning rolls every value of the call back.
     pub fn set(&mut self, vrs: &[u32], values: &[Value]) -> Outcome {
-        let mut retune = false;
+        let (mut retune, mut file) = (false, None);
         for (vr, value) in vrs.iter().zip(values) {
             let var = self.variable(*vr, value.kind())?;
-            retune |= self.check_settable(var, *value)?;
+            retune |= self.check_settable(var, value)?;
+            if let Value::String(name) = value {
+                file = Some(self.read_file(name)?);
+            }
         }
-        let before = retune.then(|| (vrs.iter().map(|vr| self.values[*vr as usize]).collect::<Vec<_>>(), self.loads));
+        let before =
+            retune.then(|| (vrs.iter().map(|vr| self.values[*vr as usize].clone()).collect::<Vec<_>>(), self.loads));
         let mut changed = [Change::None; 3];
+        if let Some(file) = file {
+            self.file = file;
+        }
         for (vr, value) in vrs.iter().zip(values) {
-            self.values[*vr as usize] = Some(*value);
+            self.values[*vr as usize] = Some(value.clone());
+            self.set_by_master[*vr as usize] = true;
             match self.model.by_vr(*vr).expect("checked").role {
                 Role::Input(input) => {
                     let plane = input.plane as usize;
@@ -406,9 +448,9 @@ impl Instance {
 
     /// Whether `var` may take `value` now; true when it is a tunable
     /// parameter changed in step mode.
-    fn check_settable(&self, var: &Variable, value: Value) -> Outcome<bool> {
+    fn check_settable(&self, var: &Variable, value: &Value) -> Outcome<bool> {
         let name = &var.name;
-        if let Value::Real(x) = value {
+        if let Value::Real(x) = *value {
             if !x.is_finite() {
                 return refuse(format!("{name} = {x} rejected: values must be finite"));
             }
@@ -435,7 +477,7 @@ impl Instance {
 
     /// Applies tunable parameters in step mode, keeping the boom's motion.
     fn retune(&mut self) -> Outcome {
-        let config = config(self.model, &self.values)?;
+        let config = config(self.model, &self.values, self.file.as_ref())?;
         let sim = self.sim.as_mut().expect("step mode has a simulation");
         sim.reconfigure(config).map_err(param_refusal)
     }
@@ -598,6 +640,7 @@ impl Instance {
         }
         Snapshot {
             model: self.model.hash(),
+            modes_digest: self.file.as_ref().map(|m| m.digest),
             phase: self.phase,
             start_time: self.start_time,
             values: self.values.clone(),
@@ -612,6 +655,7 @@ impl Instance {
         if snap.model != self.model.hash() {
             return refuse(format!("the FMU state is not of a {} instance", self.model.identifier));
         }
+        self.check_state_model(snap)?;
         let exchange_phase = matches!(snap.phase, Phase::EventMode | Phase::ContinuousTime);
         let cs_phase = snap.phase == Phase::StepComplete;
         if (exchange_phase && self.interface == Interface::CoSimulation)
@@ -632,7 +676,7 @@ impl Instance {
                 // compute its modes again (a master iterating a step restores often).
                 let mut sim = match &self.sim {
                     Some(sim) if self.same_parameters(&snap.values) => sim.clone(),
-                    _ => build(self.model, &snap.values, snap.start_time, &snap.loads)?,
+                    _ => build(self.model, (&snap.values, self.file.as_ref()), snap.start_time, &snap.loads)?,
                 };
                 sim.set_state(state.clone()).map_err(param_refusal)?;
                 Some(sim)
@@ -661,25 +705,34 @@ fn param_refusal(e: crate::error::ParamError) -> Refusal {
     Refusal { status: Status::Error, message: e.to_string() }
 }
 
-/// The boom configuration the parameter values describe.
-fn config(model: &Model, values: &[Option<Value>]) -> Outcome<BoomConfig> {
+/// The boom configuration the parameter values and the modal model file describe.
+fn config(model: &Model, values: &[Option<Value>], file: Option<&Arc<ModalModel>>) -> Outcome<BoomConfig> {
     let mut config = (model.base)();
     for var in model.table() {
-        if let (Role::Parameter { apply, .. }, Some(value)) = (var.role, values[var.vr as usize]) {
-            apply(&mut config, value).map_err(param_refusal)?;
+        if let (Role::Parameter { apply, .. }, Some(value)) = (var.role, &values[var.vr as usize]) {
+            apply(&mut config, value.clone()).map_err(param_refusal)?;
         }
     }
+    config.model = file.cloned();
     Ok(config)
 }
 
-/// A boom at rest at `start` under `loads`, from the parameter values.
-fn build(model: &Model, values: &[Option<Value>], start: f64, loads: &[Loads; 3]) -> Outcome<Simulation> {
-    let mut sim = Simulation::new(config(model, values)?).map_err(param_refusal)?;
-    // Finite parameters can still overflow the beam data (say L = 1e308).
+/// A boom at rest at `start` under `loads`, from the parameter values and the modal model file.
+fn build(
+    model: &Model,
+    (values, file): (&[Option<Value>], Option<&Arc<ModalModel>>),
+    start: f64,
+    loads: &[Loads; 3],
+) -> Outcome<Simulation> {
+    let mut sim = Simulation::new(config(model, values, file)?).map_err(param_refusal)?;
+    // Finite parameters can still overflow the beam data (say L = 1e308). A
+    // modal model file's section is its own: it may lack some (NaN), and the
+    // parameters named below make none of it.
     let boom = sim.boom();
     let sec = &boom.section;
     let beam = [("D", sec.diameter), ("m_L", sec.mass_per_length), ("EI", sec.rigidity), ("t0", sec.t0)];
     let beam = beam.into_iter().map(|(n, x)| (n.to_string(), x)).chain([("GJ".into(), sec.torsion_rigidity)]);
+    let beam = beam.filter(|_| file.is_none());
     let frequencies = [("f", Plane::Vertical), ("f_lat", Plane::Lateral), ("f_tor", Plane::Torsion)]
         .into_iter()
         .flat_map(|(name, p)| {

@@ -72,7 +72,7 @@ impl Model {
             let mut table = (self.build)();
             for (name, value) in &self.starts {
                 let row = table.iter_mut().find(|v| &v.name == name).expect("checked by Model::variant");
-                row.start = Some(*value);
+                row.start = Some(value.clone());
             }
             table
         })
@@ -88,18 +88,20 @@ impl Model {
             let Role::Parameter { apply, .. } = row.role else {
                 return Err(format!("{key}: not a parameter, so it has no start value to set"));
             };
+            let x = value.as_f64();
             let problem = if value.kind() != row.kind {
                 Some(format!("must be a {:?}", row.kind))
-            } else if !value.as_f64().is_finite() {
+            } else if matches!(value, Value::Real(_)) && !x.is_finite() {
                 Some("must be finite".into())
-            } else if row.min.is_some_and(|m| value.as_f64() < m) || row.max.is_some_and(|m| value.as_f64() > m) {
+            } else if row.min.is_some_and(|m| x < m) || row.max.is_some_and(|m| x > m) {
                 let bound = |b: Option<f64>| b.map_or("∞".to_string(), |b| b.to_string());
                 Some(format!("must lie in [{}, {}]", bound(row.min), bound(row.max)))
             } else {
-                apply(&mut config, *value).err().map(|e| e.to_string())
+                // A modal model file is read at instantiation, from the FMU's resources.
+                apply(&mut config, value.clone()).err().map(|e| e.to_string())
             };
             if let Some(why) = problem {
-                return Err(format!("{key} = {}: {why}", value.as_f64()));
+                return Err(format!("{key} = {value}: {why}"));
             }
         }
         // The defaults together must make a boom, as they will at initialization.

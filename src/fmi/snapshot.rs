@@ -1,6 +1,7 @@
 //! FMU states: a plain-value snapshot of an instance, and its versioned byte
 //! form for fmi2SerializeFMUstate: magic, version, model hash, payload
-//! length, checksum, then little-endian numbers only (no pointers).
+//! length, checksum, then little-endian numbers and UTF-8 text only (no
+//! pointers).
 
 use super::instance::Phase;
 use super::model::Model;
@@ -11,7 +12,8 @@ use crate::physics::simulation::{BoomState, FamilyState};
 use sha2::{Digest, Sha256};
 
 const MAGIC: &[u8; 8] = b"TAILBOOM";
-const VERSION: u32 = 5;
+/// 6: String values (modes.file) and the digest of the modal model file.
+const VERSION: u32 = 6;
 const HEADER: usize = 8 + 4 + 8 + 8 + 8;
 
 /// Everything an instance needs to continue from a point.
@@ -19,6 +21,8 @@ const HEADER: usize = 8 + 4 + 8 + 8 + 8;
 pub struct Snapshot {
     /// [`Model::hash`] of the model it was taken from.
     pub model: u64,
+    /// SHA-256 of the modal model file the instance used (None: the parametric boom).
+    pub modes_digest: Option<[u8; 32]>,
     pub phase: Phase,
     pub start_time: f64,
     pub values: Vec<Option<Value>>,
@@ -48,9 +52,22 @@ impl Snapshot {
                 Some(Value::Real(x)) => (1, x.to_bits()),
                 Some(Value::Integer(i)) => (2, *i as u32 as u64),
                 Some(Value::Boolean(b)) => (3, u64::from(*b)),
+                Some(Value::String(s)) => {
+                    p.push(4);
+                    p.extend((s.len() as u32).to_le_bytes());
+                    p.extend(s.as_bytes());
+                    continue;
+                }
             };
             p.push(tag);
             p.extend(bits.to_le_bytes());
+        }
+        match &self.modes_digest {
+            None => p.push(0),
+            Some(d) => {
+                p.push(1);
+                p.extend(d);
+            }
         }
         p.push(u8::from(self.boom.is_some()));
         if self.boom.is_none() {
@@ -111,19 +128,17 @@ fn read_payload(r: &mut Reader, model: &Model) -> Result<Snapshot, String> {
     }
     let mut values = Vec::with_capacity(count);
     for var in table {
-        let (tag, bits) = (r.u8()?, r.u64()?);
-        let value = match tag {
-            0 => None,
-            1 => Some(Value::Real(f64::from_bits(bits))),
-            2 => Some(Value::Integer(bits as u32 as i32)),
-            3 => Some(Value::Boolean(bits != 0)),
-            _ => return Err(format!("FMU state: bad value tag {tag}")),
-        };
-        if value.map(|v| v.kind()) != var.start.map(|s| s.kind()) {
+        let value = r.value()?;
+        if value.as_ref().map(Value::kind) != var.start.as_ref().map(Value::kind) {
             return Err(format!("FMU state: value of {} has the wrong type", var.name));
         }
         values.push(value);
     }
+    let modes_digest = match r.u8()? {
+        0 => None,
+        1 => Some(r.take(32)?.try_into().expect("32 bytes")),
+        _ => return Err("FMU state: bad modal model flag".into()),
+    };
     let (boom, loads, rates) = match r.u8()? {
         0 => (None, [r.loads()?, r.loads()?, r.loads()?], [r.loads()?, r.loads()?, r.loads()?]),
         1 => {
@@ -137,7 +152,7 @@ fn read_payload(r: &mut Reader, model: &Model) -> Result<Snapshot, String> {
     if !r.0.is_empty() {
         return Err("FMU state: trailing bytes".into());
     }
-    Ok(Snapshot { model: model.hash(), phase, start_time, values, loads, rates, boom })
+    Ok(Snapshot { model: model.hash(), modes_digest, phase, start_time, values, loads, rates, boom })
 }
 
 fn put(out: &mut Vec<u8>, x: f64) {
@@ -174,6 +189,24 @@ impl<'a> Reader<'a> {
 
     fn u64(&mut self) -> Result<u64, String> {
         Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+    }
+
+    /// A tagged value: 8 bytes of a number, or a length and UTF-8 text.
+    fn value(&mut self) -> Result<Option<Value>, String> {
+        let tag = self.u8()?;
+        if tag == 4 {
+            let n = self.u32()? as usize;
+            let text = std::str::from_utf8(self.take(n)?).map_err(|_| "FMU state: a String value is not UTF-8")?;
+            return Ok(Some(Value::String(text.into())));
+        }
+        let bits = self.u64()?;
+        match tag {
+            0 => Ok(None),
+            1 => Ok(Some(Value::Real(f64::from_bits(bits)))),
+            2 => Ok(Some(Value::Integer(bits as u32 as i32))),
+            3 => Ok(Some(Value::Boolean(bits != 0))),
+            _ => Err(format!("FMU state: bad value tag {tag}")),
+        }
     }
 
     fn finite(&mut self) -> Result<f64, String> {

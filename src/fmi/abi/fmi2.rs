@@ -2,7 +2,7 @@
 //! translation over the version-neutral instance.
 #![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc)]
 
-use super::{c_text, fmu_state, free_component, new_component, slice, slice_mut, OK};
+use super::{c_text, fmu_state, free_component, new_component, slice, slice_mut, texts, OK};
 use crate::fmi::calls::{Call, Version};
 use crate::fmi::defaults;
 use crate::fmi::instance::{refuse, Instance, Interface, Outcome, Phase, Status};
@@ -93,8 +93,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let model = given.as_deref().map(|g| defaults::find(("fmuGUID", g), resources.as_deref(), Model::guid));
         let model_or_default = model.as_ref().and_then(|m| m.as_ref().ok()).copied().unwrap_or(&TAIL_BOOM);
         let interface = if fmu_type == MODEL_EXCHANGE { Interface::ModelExchange } else { Interface::CoSimulation };
-        let inst =
-            Instance::new(name.clone().unwrap_or_default(), model_or_default, (interface, V), sink, logging_on != 0);
+        let mut inst = Instance::new(
+            name.clone().unwrap_or_default(),
+            model_or_default,
+            (interface, V),
+            resources,
+            sink,
+            logging_on != 0,
+        );
         let problem = if name.is_none() {
             Some("instanceName is NULL".to_string())
         } else if fmu_type == MODEL_EXCHANGE && !model_or_default.model_exchange {
@@ -106,8 +112,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Some(format!("fmuType {fmu_type}: neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"))
         } else if let Some(Err(why)) = &model {
             Some(why.clone())
+        } else if given.is_none() {
+            Some("fmuGUID is NULL".to_string())
         } else {
-            given.is_none().then(|| "fmuGUID is NULL".to_string())
+            inst.read_start_file().err().map(|refusal| refusal.message)
         };
         if let Some(problem) = problem {
             inst.log(Status::Error, &format!("fmi2Instantiate: {problem}"));
@@ -244,14 +252,21 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     unsafe { get(c, Call::GetBoolean, Kind::Boolean, vr, n, value, boolean_of) }
 }
 
+/// The strings stay valid until the next fmi2GetString on the instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(
     c: fmi2Component,
     vr: *const u32,
     n: usize,
-    _value: *mut fmi2String,
+    value: *mut fmi2String,
 ) -> fmi2Status {
-    guarded(c, Call::GetString, |_| no_strings(vr, n))
+    guarded(c, Call::GetString, |inst| {
+        // SAFETY: FMI passes `n` value references and `n` writable values.
+        let (vrs, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(value, n, "value")?) };
+        let texts = inst.get_strings(vrs)?;
+        out.iter_mut().zip(texts).for_each(|(slot, text)| *slot = text.as_ptr());
+        Ok(())
+    })
 }
 
 #[no_mangle]
@@ -288,17 +303,14 @@ pub unsafe extern "C" fn fmi2SetString(
     c: fmi2Component,
     vr: *const u32,
     n: usize,
-    _value: *const fmi2String,
+    value: *const fmi2String,
 ) -> fmi2Status {
-    guarded(c, Call::SetString, |_| no_strings(vr, n))
-}
-
-fn no_strings(vr: *const u32, n: usize) -> Outcome {
-    // SAFETY: FMI passes `n` value references.
-    match unsafe { slice(vr, n, "vr") }?.first() {
-        None => Ok(()),
-        Some(vr) => refuse(format!("value reference {vr}: TailBoom has no String variables")),
-    }
+    guarded(c, Call::SetString, |inst| {
+        // SAFETY: FMI passes `n` value references and `n` strings.
+        let (vrs, values) = unsafe { (slice(vr, n, "vr")?, slice(value, n, "value")?) };
+        // SAFETY: each a NUL-terminated string or NULL, which `texts` refuses.
+        inst.set(vrs, &unsafe { texts(values, "value") }?)
+    })
 }
 
 #[no_mangle]

@@ -2,10 +2,10 @@
 //! Exchange over the same instance as FMI 2.0. An array's value reference
 //! reaches the core as its elements' rows (see `variables::arrays`); what
 //! TailBoom does not have (clocks, configuration mode, other numeric types,
-//! strings, binaries) is refused by name.
+//! binaries) is refused by name.
 #![allow(non_snake_case, non_camel_case_types, clippy::missing_safety_doc)]
 
-use super::{c_text, fmu_state, free_component, new_component, slice, slice_mut, OK};
+use super::{c_text, fmu_state, free_component, new_component, slice, slice_mut, texts, OK};
 use crate::fmi::calls::{Call, Version};
 use crate::fmi::defaults;
 use crate::fmi::instance::{refuse, Instance, Interface, Outcome, Status};
@@ -75,8 +75,14 @@ unsafe fn instantiate(
         let model =
             given.as_deref().map(|g| defaults::find(("instantiationToken", g), resources.as_deref(), Model::token));
         let model_or_default = model.as_ref().and_then(|m| m.as_ref().ok()).copied().unwrap_or(MODELS[0]);
-        let inst =
-            Instance::new(name.clone().unwrap_or_default(), model_or_default, (interface, V), sink, logging_on != 0);
+        let mut inst = Instance::new(
+            name.clone().unwrap_or_default(),
+            model_or_default,
+            (interface, V),
+            resources,
+            sink,
+            logging_on != 0,
+        );
         let problem = if name.is_none() {
             Some("instanceName is NULL".to_string())
         } else if given.is_none() {
@@ -85,8 +91,10 @@ unsafe fn instantiate(
             Some(why.clone())
         } else if interface == Interface::ModelExchange && !model_or_default.model_exchange {
             Some(format!("{} is a Co-Simulation FMU only", model_or_default.identifier))
-        } else {
+        } else if extra.is_some() {
             extra
+        } else {
+            inst.read_start_file().err().map(|refusal| refusal.message)
         };
         let function = match interface {
             Interface::ModelExchange => "fmi3InstantiateModelExchange",
@@ -300,6 +308,42 @@ pub unsafe extern "C" fn fmi3SetBoolean(
     n: usize,
 ) -> fmi3Status {
     unsafe { set(c, Call::SetBoolean, (vrs, nvr), (values, n), |b| Value::Boolean(b != 0)) }
+}
+
+/// The strings stay valid until the next fmi3GetString on the instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetString(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3String,
+    n: usize,
+) -> fmi3Status {
+    guarded(c, Call::GetString, |inst| {
+        // SAFETY: FMI passes `nvr` value references and `n` writable values.
+        let (vrs, out) = unsafe { (slice(vrs, nvr, "valueReferences")?, slice_mut(values, n, "values")?) };
+        let rows = inst.model().arrays().expand(vrs, n)?;
+        let texts = inst.get_strings(&rows)?;
+        out.iter_mut().zip(texts).for_each(|(slot, text)| *slot = text.as_ptr());
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetString(
+    c: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3String,
+    n: usize,
+) -> fmi3Status {
+    guarded(c, Call::SetString, |inst| {
+        // SAFETY: FMI passes `nvr` value references and `n` strings.
+        let (vrs, values) = unsafe { (slice(vrs, nvr, "valueReferences")?, slice(values, n, "values")?) };
+        let rows = inst.model().arrays().expand(vrs, n)?;
+        // SAFETY: each a NUL-terminated string or NULL, which `texts` refuses.
+        inst.set(&rows, &unsafe { texts(values, "values") }?)
+    })
 }
 
 #[no_mangle]

@@ -168,6 +168,21 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Outcome<&'a [T]> {
     }
 }
 
+/// The String values a SetString passes, each checked: not NULL, and UTF-8.
+unsafe fn texts(values: &[*const c_char], what: &str) -> Outcome<Vec<super::variables::Value>> {
+    let text = |(i, p): (usize, &*const c_char)| {
+        if p.is_null() {
+            return refuse(format!("{what}[{i}] is NULL"));
+        }
+        // SAFETY: FMI strings are NUL-terminated; checked non-null.
+        match unsafe { CStr::from_ptr(*p) }.to_str() {
+            Ok(s) => Ok(super::variables::Value::String(s.into())),
+            Err(_) => refuse(format!("{what}[{i}] is not UTF-8 text")),
+        }
+    };
+    values.iter().enumerate().map(text).collect()
+}
+
 unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Outcome<&'a mut [T]> {
     if n == 0 {
         Ok(&mut [])

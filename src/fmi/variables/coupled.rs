@@ -15,7 +15,7 @@ pub(super) fn coupled(b: &mut Builder) {
                 "{what} offset of mass {n}'s centre of gravity from the boom axis, |{axis}| <= L; \
                  an offset couples bending and torsion"
             );
-            b.real_parameter(&format!("mass[{n}].{axis}"), Some("m"), 0.0, setter, &doc);
+            b.real_parameter(&format!("mass[{n}].{axis}"), Some("m"), 0.0, setter, &doc).structure();
         }
     }
     for plane in Plane::ALL {
@@ -141,15 +141,18 @@ mod tests {
     }
 
     #[test]
-    fn the_rows_are_tail_boom_s_last_and_rotor_load_has_none() {
+    fn the_rows_come_last_but_the_model_file_s_and_rotor_load_has_none() {
         let names: Vec<String> = (1..=MASSES)
             .flat_map(|k| [format!("mass[{k}].y"), format!("mass[{k}].z")])
             .chain(MODE_ZETA_NAMES.iter().flatten().map(|n| n.to_string()))
             .collect();
         let t = table();
-        let tail: Vec<&str> = t[t.len() - names.len()..].iter().map(|v| v.name.as_str()).collect();
+        // the last rows before the modal model file's, appended after them
+        let end = t.len() - 1;
+        assert_eq!(t[end].name, MODES_FILE);
+        let tail: Vec<&str> = t[end - names.len()..end].iter().map(|v| v.name.as_str()).collect();
         assert_eq!(tail, names);
-        assert!(t.iter().position(|v| v.name == "tailRotor.height").unwrap() < t.len() - names.len());
+        assert!(t.iter().position(|v| v.name == "tailRotor.height").unwrap() < end - names.len());
         for name in &names {
             assert!(ROTOR_LOAD.by_name(name).is_none(), "{name} in RotorLoad");
             let v = by_name(name).unwrap();

@@ -23,6 +23,8 @@ impl Depends {
         const ROTOR_LOAD: &[&str] =
             &["q_inf", "S_F", "rotor.enabled", "rotor.alpha1", "rotor.alpha2", "rotor.alpha3", "rotor.phase"];
         const GAUGE_STATIONS: &[&str] = &["gauge[1].x", "gauge[2].x", "gauge[3].x", "gauge[4].x"];
+        // A modal model file makes the boom instead of the structure parameters.
+        const MODEL_FILE: &[&str] = &[MODES_FILE];
         let groups: Vec<&[&str]> = match self {
             Depends::Nothing => vec![],
             Depends::Diameter => vec![DIAMETER],
@@ -54,6 +56,10 @@ impl Depends {
             ],
             Depends::TailRotor => vec![TAIL_ROTOR],
         };
+        let mut groups = groups;
+        if !matches!(self, Depends::Nothing | Depends::RotorLoad | Depends::TailRotor) {
+            groups.push(MODEL_FILE); // every other unknown is the boom's
+        }
         let mut names: Vec<&str> = groups.iter().flat_map(|g| g.iter().copied()).collect();
         names.sort_unstable();
         names.dedup();

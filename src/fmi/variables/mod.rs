@@ -4,7 +4,7 @@
 //! in groups, each in a file of its own: the paper's boom, the RotorLoad
 //! model, the real boom, the three axes, the Model Exchange states, where a
 //! run starts and the tail rotor, and the coupled basis's parameters (the
-//! masses' offsets, the damping per mode).
+//! masses' offsets, the damping per mode), and the modal model file.
 
 use super::calls::Version;
 use super::model::TAIL_BOOM;
@@ -14,6 +14,7 @@ use crate::physics::load::Loads;
 use crate::physics::load::{LoadShape, STRIPS};
 use crate::physics::modes::Roots;
 use crate::physics::structure::{Plane, GAUGES, MASSES};
+use std::sync::Arc;
 
 /// FMI base type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -21,6 +22,7 @@ pub enum Kind {
     Real,
     Integer,
     Boolean,
+    String,
 }
 
 impl Kind {
@@ -32,33 +34,50 @@ impl Kind {
             (Kind::Integer, Version::Fmi2) => "Integer",
             (Kind::Integer, Version::Fmi3) => "Int32",
             (Kind::Boolean, _) => "Boolean",
+            (Kind::String, _) => "String",
         }
     }
 }
 
-/// A value of any [`Kind`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A value of any [`Kind`]. A String is shared, not copied: instance values
+/// and FMU states hold it alike.
+#[derive(Clone, Debug, PartialEq)]
 pub enum Value {
     Real(f64),
     Integer(i32),
     Boolean(bool),
+    String(Arc<str>),
 }
 
 impl Value {
-    pub fn kind(self) -> Kind {
+    pub fn kind(&self) -> Kind {
         match self {
             Value::Real(_) => Kind::Real,
             Value::Integer(_) => Kind::Integer,
             Value::Boolean(_) => Kind::Boolean,
+            Value::String(_) => Kind::String,
         }
     }
 
-    /// The value as a number, for messages and numeric parameters.
-    pub fn as_f64(self) -> f64 {
+    /// The value as a number, for numeric parameters; NaN for a String.
+    pub fn as_f64(&self) -> f64 {
         match self {
-            Value::Real(v) => v,
-            Value::Integer(v) => v.into(),
-            Value::Boolean(v) => f64::from(u8::from(v)),
+            Value::Real(v) => *v,
+            Value::Integer(v) => (*v).into(),
+            Value::Boolean(v) => f64::from(u8::from(*v)),
+            Value::String(_) => f64::NAN,
+        }
+    }
+}
+
+/// As a message shows it: a number, true/false, or a quoted string.
+impl std::fmt::Display for Value {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Value::Real(v) => write!(f, "{v}"),
+            Value::Integer(v) => write!(f, "{v}"),
+            Value::Boolean(v) => write!(f, "{v}"),
+            Value::String(s) => write!(f, "{s:?}"),
         }
     }
 }
@@ -263,6 +282,10 @@ pub struct Variable {
     pub depends: Depends,
     /// For a state derivative: the value reference of its state.
     pub derivative_of: Option<u32>,
+    /// A parameter of the parametric boom's structure (geometry, material,
+    /// section, masses, root compliances, mode counts): a modal model file
+    /// replaces it, so setting it with one in use draws a warning.
+    pub structure: bool,
 }
 
 impl Variable {
@@ -280,6 +303,11 @@ impl Variable {
 
     fn range(&mut self, min: f64, max: f64) -> &mut Self {
         (self.min, self.max) = (Some(min), Some(max));
+        self
+    }
+
+    fn structure(&mut self) -> &mut Self {
+        self.structure = true;
         self
     }
 
@@ -357,6 +385,7 @@ impl Builder {
             description: description.into(),
             depends: Depends::Nothing,
             derivative_of: None,
+            structure: false,
         });
         self.0.last_mut().expect("just pushed")
     }
@@ -459,6 +488,7 @@ pub(super) fn tail_boom() -> Vec<Variable> {
     time(&mut b);
     flight(&mut b);
     coupled(&mut b);
+    modes_file(&mut b);
     b.0
 }
 
@@ -485,6 +515,7 @@ mod coupled;
 mod depends;
 mod exchange;
 mod flight;
+mod modes_file;
 mod paper;
 mod real_boom;
 mod rotor;
@@ -495,6 +526,8 @@ pub use coupled::TAKE_ZETA;
 use exchange::{model_exchange, single};
 pub use exchange::{plane_of_state, state_name, velocity};
 use flight::flight;
+use modes_file::modes_file;
+pub use modes_file::MODES_FILE;
 use paper::{calculated, enable_rotor, geometry_parameters, inputs, model_parameters, outputs, rotor_parameters};
 use real_boom::real_boom;
 pub(super) use rotor::rotor_load;

@@ -5,7 +5,7 @@ use super::*;
 
 pub(super) fn geometry_parameters(b: &mut Builder) {
     let m = Some("m");
-    boom_length(b);
+    boom_length(b).structure();
     b.real_parameter(
         "D1",
         m,
@@ -13,13 +13,19 @@ pub(super) fn geometry_parameters(b: &mut Builder) {
         |c, v| Ok(c.geometry.d_root = real(v)),
         "Boom diameter at the fuselage (clamped) end",
     )
+    .structure()
     .display("mm");
     b.real_parameter("D2", m, 0.346, |c, v| Ok(c.geometry.d_tip = real(v)), "Boom diameter at the free end")
+        .structure()
         .display("mm");
-    b.real_parameter("delta", m, 0.001, |c, v| Ok(c.geometry.skin = real(v)), "Skin (wall) thickness").display("mm");
+    b.real_parameter("delta", m, 0.001, |c, v| Ok(c.geometry.skin = real(v)), "Skin (wall) thickness")
+        .structure()
+        .display("mm");
     b.real_parameter("delta_s", m, 0.003, |c, v| Ok(c.geometry.stringer_thickness = real(v)), "Stringer thickness")
+        .structure()
         .display("mm");
     b.real_parameter("L_s", m, 0.015, |c, v| Ok(c.geometry.stringer_length = real(v)), "Stringer (flange) length")
+        .structure()
         .display("mm");
     b.parameter(
         "N_s",
@@ -27,8 +33,10 @@ pub(super) fn geometry_parameters(b: &mut Builder) {
         |c, v| Ok(c.geometry.stringers = checked("N_s", v, 0..=1000)?),
         "Number of stringers",
     )
+    .structure()
     .range(0.0, 1000.0);
-    b.real_parameter("rho_b", Some("kg/m3"), 2700.0, |c, v| Ok(c.geometry.density = real(v)), "Boom material density");
+    b.real_parameter("rho_b", Some("kg/m3"), 2700.0, |c, v| Ok(c.geometry.density = real(v)), "Boom material density")
+        .structure();
     b.real_parameter(
         "E",
         Some("Pa"),
@@ -36,6 +44,7 @@ pub(super) fn geometry_parameters(b: &mut Builder) {
         |c, v| Ok(c.geometry.young = real(v)),
         "Young's modulus of the boom material",
     )
+    .structure()
     .display("GPa");
     b.real_parameter(
         "m_c",
@@ -43,21 +52,24 @@ pub(super) fn geometry_parameters(b: &mut Builder) {
         30.0,
         |c, v| Ok(c.geometry.equipment_mass = real(v)),
         "Mass of internal equipment per unit length (paper section 5)",
-    );
+    )
+    .structure();
     b.real_parameter(
         "gamma",
         None,
         0.0,
         |c, v| Ok(c.geometry.gamma = real(v)),
         "Equivalent-diameter parameter: D = (D1 + D2)/2 (1 + gamma) (Table 3)",
-    );
+    )
+    .structure();
     b.parameter(
         "paperSection",
         Value::Boolean(true),
         |c, v| Ok(c.geometry.paper_section = boolean(v)),
         "true: the paper's section formulas as printed (2 pi delta D, (D - delta)^4); \
          false: standard thin wall (pi delta D, (D - 2 delta)^4)",
-    );
+    )
+    .structure();
 }
 
 pub(super) fn model_parameters(b: &mut Builder) {
@@ -66,13 +78,15 @@ pub(super) fn model_parameters(b: &mut Builder) {
         Value::Boolean(false),
         |c, v| Ok(c.roots = if boolean(v) { Roots::Paper } else { Roots::Exact }),
         "true: the paper's rounded eigenvalues 1.875, 4.694, 7.855, (2n-1)pi/2; false: exact roots of cos a cosh a = -1",
-    );
+    )
+    .structure();
     b.parameter(
         "nModes",
         Value::Integer(4),
         |c, v| Ok(c.modes = checked("nModes", v, 1..=MAX_MODES as i32)? as usize),
         "Number of cantilever modes kept (1...10)",
     )
+    .structure()
     .range(1.0, MAX_MODES as f64);
     b.real_parameter("zeta", None, 0.0, |c, v| Ok(c.zeta = real(v)), "Modal damping ratio of every mode, in [0, 1)")
         .tunable()
@@ -87,8 +101,8 @@ pub(super) fn model_parameters(b: &mut Builder) {
     .range(1.0, 2.0);
 }
 
-pub(super) fn boom_length(b: &mut Builder) {
-    b.real_parameter("L", Some("m"), 4.0, |c, v| Ok(c.geometry.length = real(v)), "Boom length (Table 2)");
+pub(super) fn boom_length(b: &mut Builder) -> &mut Variable {
+    b.real_parameter("L", Some("m"), 4.0, |c, v| Ok(c.geometry.length = real(v)), "Boom length (Table 2)")
 }
 
 /// q∞ and S_F, which scale the rotor load.

@@ -12,7 +12,8 @@ pub(super) fn real_boom(b: &mut Builder) {
         |c, v| Ok(c.structure.taper = boolean(v)),
         "false: the equivalent uniform boom; true: tapered, D(x) = (1 + gamma)(D1 + (D2 - D1) x/L), \
          the section formulas evaluated at each x",
-    );
+    )
+    .structure();
     for k in 0..MASSES {
         let n = k + 1;
         b.real_parameter(
@@ -24,6 +25,7 @@ pub(super) fn real_boom(b: &mut Builder) {
                 "Concentrated mass {n} (tail rotor, gearbox, fin...), on the boom axis or offset by y, z; 0 = none"
             ),
         )
+        .structure()
         .min = Some(0.0);
         b.real_parameter(
             &format!("mass[{n}].x"),
@@ -31,7 +33,8 @@ pub(super) fn real_boom(b: &mut Builder) {
             4.0,
             MASS_SETTERS[k][1],
             &format!("Station of mass {n} from the root, 0 < x <= L (checked when the mass is present)"),
-        );
+        )
+        .structure();
         b.real_parameter(
             &format!("mass[{n}].J"),
             Some("kg.m2"),
@@ -42,6 +45,7 @@ pub(super) fn real_boom(b: &mut Builder) {
                  (it resists the slopes w', v'); the model adds its offset's parallel-axis terms"
             ),
         )
+        .structure()
         .min = Some(0.0);
     }
     b.real_parameter(
@@ -51,6 +55,7 @@ pub(super) fn real_boom(b: &mut Builder) {
         |c, v| Ok(c.structure.root_compliance = real(v)),
         "Rotational flexibility of the root attachment, w'(0) = c M(0); 0 = clamped",
     )
+    .structure()
     .min = Some(0.0);
     for (k, x) in [0.5, 1.0, 2.0, 3.0].into_iter().enumerate() {
         let doc = format!("Station of strain gauge {}, 0 <= x < L", k + 1);

@@ -12,6 +12,7 @@ pub(super) fn three_axes(b: &mut Builder) {
         |c, v| Ok(c.geometry.shear = real(v)),
         "Shear modulus of the boom material",
     )
+    .structure()
     .display("GPa");
     b.parameter(
         "nModesTorsion",
@@ -19,6 +20,7 @@ pub(super) fn three_axes(b: &mut Builder) {
         |c, v| Ok(c.torsion_modes = checked("nModesTorsion", v, 1..=MAX_MODES as i32)? as usize),
         "Number of torsion modes kept (1...10)",
     )
+    .structure()
     .range(1.0, MAX_MODES as f64);
     for k in 0..MASSES {
         let doc = format!(
@@ -26,7 +28,8 @@ pub(super) fn three_axes(b: &mut Builder) {
              the model adds its offset's parallel-axis terms",
             k + 1
         );
-        b.real_parameter(&format!("mass[{}].Jx", k + 1), Some("kg.m2"), 0.0, POLAR_SETTERS[k], &doc).min = Some(0.0);
+        b.real_parameter(&format!("mass[{}].Jx", k + 1), Some("kg.m2"), 0.0, POLAR_SETTERS[k], &doc).structure().min =
+            Some(0.0);
     }
     b.real_parameter(
         "root.complianceLat",
@@ -35,6 +38,7 @@ pub(super) fn three_axes(b: &mut Builder) {
         |c, v| Ok(c.structure.root_compliance_lat = real(v)),
         "Rotational flexibility of the root attachment in yaw, v'(0) = c M_lat(0); 0 = clamped",
     )
+    .structure()
     .min = Some(0.0);
     b.real_parameter(
         "root.complianceTorsion",
@@ -43,6 +47,7 @@ pub(super) fn three_axes(b: &mut Builder) {
         |c, v| Ok(c.structure.root_compliance_torsion = real(v)),
         "Rotational flexibility of the root attachment in roll, phi(0) = c T(0); 0 = clamped",
     )
+    .structure()
     .min = Some(0.0);
     lateral_and_torsion_inputs(b);
     lateral_outputs(b);

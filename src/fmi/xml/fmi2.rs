@@ -70,7 +70,7 @@ fn variable(x: &mut Xml, v: &Variable) {
         attrs.push(("initial", initial));
     }
     x.open("ScalarVariable", &attrs);
-    let start = v.start.map(start_text);
+    let start = v.start.as_ref().map(start_text);
     let (min, max) = (v.min.map(|m| m.to_string()), v.max.map(|m| m.to_string()));
     let mut attrs: Vec<(&str, &str)> = Vec::new();
     let optional =

@@ -80,6 +80,7 @@ fn variable(x: &mut Xml, arrays: &Arrays, table: &[Variable], v: &Fmi3Variable) 
         Kind::Real => "Float64",
         Kind::Integer => "Int32",
         Kind::Boolean => "Boolean",
+        Kind::String => "String",
     };
     let vr = v.vr.to_string();
     let mut attrs = vec![
@@ -97,9 +98,11 @@ fn variable(x: &mut Xml, arrays: &Arrays, table: &[Variable], v: &Fmi3Variable) 
     let optional = [("declaredType", declared.as_deref()), ("min", min.as_deref()), ("max", max.as_deref())];
     attrs.extend(optional.iter().filter_map(|(k, val)| val.map(|val| (*k, val))));
     // An array's start lists every element's, in order.
-    let start = v.rows().map(|r| table[r as usize].start.map(start_text)).collect::<Option<Vec<_>>>();
+    let start = v.rows().map(|r| table[r as usize].start.as_ref().map(start_text)).collect::<Option<Vec<_>>>();
     let start = start.map(|s| s.join(" "));
-    if let Some(s) = &start {
+    // A String's start is an element of its own, <Start value=".."/>: the text may hold spaces.
+    let string = row.kind == Kind::String;
+    if let Some(s) = start.as_ref().filter(|_| !string) {
         attrs.push(("start", s));
     }
     let derivative = row.derivative_of.map(|state| arrays.holding(state).vr.to_string());
@@ -109,6 +112,10 @@ fn variable(x: &mut Xml, arrays: &Arrays, table: &[Variable], v: &Fmi3Variable) 
     if v.is_array() {
         x.open(element, &attrs);
         x.empty("Dimension", &[("start", &v.len.to_string())]);
+        x.close(element);
+    } else if let Some(s) = start.as_ref().filter(|_| string) {
+        x.open(element, &attrs);
+        x.empty("Start", &[("value", s)]);
         x.close(element);
     } else {
         x.empty(element, &attrs);

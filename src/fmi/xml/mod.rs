@@ -174,11 +174,12 @@ fn definitions(x: &mut Xml, types: impl FnOnce(&mut Xml)) {
     x.empty("DefaultExperiment", &[("startTime", "0"), ("stopTime", "10"), ("stepSize", &step)]);
 }
 
-fn start_text(start: Value) -> String {
+fn start_text(start: &Value) -> String {
     match start {
         Value::Real(r) => r.to_string(),
         Value::Integer(i) => i.to_string(),
         Value::Boolean(b) => b.to_string(),
+        Value::String(s) => s.to_string(),
     }
 }
 

@@ -1,5 +1,5 @@
 //! FMI 3.0 functions for what TailBoom does not have: variables of other
-//! types, strings and binaries, clocks, configuration mode, discrete
+//! types and binaries, clocks, configuration mode, discrete
 //! states, per-element dependencies and Scheduled Execution. Each checks
 //! its instance and the state machine, as every function does, and refuses
 //! by name, saying what is missing; a call with no variables is a no-op.
@@ -72,7 +72,6 @@ no_variables_of! {
     fmi3GetUInt32, fmi3SetUInt32, u32, "UInt32", GetInteger, SetInteger;
     fmi3GetInt64, fmi3SetInt64, i64, "Int64", GetInteger, SetInteger;
     fmi3GetUInt64, fmi3SetUInt64, u64, "UInt64", GetInteger, SetInteger;
-    fmi3GetString, fmi3SetString, fmi3String, "String", GetString, SetString;
 }
 
 #[no_mangle]
