@@ -7,6 +7,9 @@
 //! modelDescription/. Each `--defaults FILE.json` also packs a variant of a
 //! model with other start values, target/fmu/NAME.fmu and
 //! target/fmu/fmi3/NAME.fmu, the file in its resources/ (docs/variants.md).
+//! Each `--modes FILE.json --name NAME` packs TailBoom with its boom from a
+//! modal model file (docs/modes-file.md) the same way: the file goes into
+//! resources/ under its base name, and `modes.file` starts at it.
 
 use anyhow::{bail, Context, Result};
 use object::{Object, ObjectSymbol};
@@ -99,36 +102,65 @@ fn main() -> Result<()> {
             println!("wrote {}", path.display());
         }
     }
-    let variants = variants()?;
+    let args: Vec<String> = std::env::args().collect();
+    let mut variants = variants(&args)?;
+    variants.extend(modes_variants(&args)?);
+    for (k, variant) in variants.iter().enumerate() {
+        if variants[..k].iter().any(|v| v.model.name == variant.model.name) {
+            bail!("two variants are named {}: each needs a name of its own", variant.model.name);
+        }
+    }
     let library = build_library(&root)?;
     check_exports(&library)?;
-    let packs = MODELS.into_iter().map(|m| (m, None)).chain(variants.iter().map(|(m, text)| (m, Some(text.as_str()))));
-    for (model, defaults) in packs {
+    let packs = MODELS.into_iter().map(|m| (m, &[][..])).chain(variants.iter().map(|v| (&v.model, &v.resources[..])));
+    for (model, resources) in packs {
         for version in [Fmi::V2, Fmi::V3] {
-            let fmu = pack(&root, &library, model, defaults, version)?;
+            let fmu = pack(&root, &library, model, resources, version)?;
             println!("packed {}", fmu.display());
         }
     }
     Ok(())
 }
 
-/// The variants the `--defaults FILE` arguments describe, with each file's text.
-fn variants() -> Result<Vec<(Model, String)>> {
-    let args: Vec<String> = std::env::args().collect();
+/// A variant to pack: its model, and the files of its resources/ (name, bytes).
+struct Variant {
+    model: Model,
+    resources: Vec<(String, Vec<u8>)>,
+}
+
+/// The variants the `--defaults FILE` arguments describe, each with its file.
+fn variants(args: &[String]) -> Result<Vec<Variant>> {
     if args.last().is_some_and(|a| a == "--defaults") {
         bail!("--defaults needs a FILE.json");
     }
     let files = args.windows(2).filter(|w| w[0] == "--defaults").map(|w| PathBuf::from(&w[1]));
-    let read = |path: PathBuf| -> Result<(Model, String)> {
+    let read = |path: PathBuf| -> Result<Variant> {
         let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
         let model = Defaults::variant_of(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-        Ok((model, text))
+        Ok(Variant { model, resources: vec![(defaults::FILE.into(), text.into_bytes())] })
     };
-    let variants: Vec<(Model, String)> = files.map(read).collect::<Result<_>>()?;
-    for (k, (model, _)) in variants.iter().enumerate() {
-        if variants[..k].iter().any(|(m, _)| m.name == model.name) {
-            bail!("two --defaults files name a variant {}: each needs a name of its own", model.name);
+    files.map(read).collect()
+}
+
+/// The variants the `--modes FILE --name NAME` pairs describe: the modal
+/// model file, checked as an instance checks it, and the defaults that name it.
+fn modes_variants(args: &[String]) -> Result<Vec<Variant>> {
+    let mut variants = Vec::new();
+    for (k, _) in args.iter().enumerate().filter(|(_, a)| *a == "--modes") {
+        let (file, name) = match &args[k + 1..] {
+            [file, flag, name, ..] if flag == "--name" => (PathBuf::from(file), name),
+            _ => bail!("give each modal model file a name: --modes FILE.json --name NAME"),
+        };
+        let base = file.file_name().and_then(|n| n.to_str()).context("--modes FILE: a file name")?.to_string();
+        if base == defaults::FILE {
+            bail!("--modes {}: the FMU's resources hold its {} already: rename the file", file.display(), base);
         }
+        let text = std::fs::read_to_string(&file).with_context(|| format!("reading {}", file.display()))?;
+        let made = Defaults::of_modes_file(name, &base, &text).and_then(|d| Ok((d.variant()?, d)));
+        let (model, made) = made.map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
+        let json = serde_json::to_string_pretty(&made)? + "\n";
+        let resources = vec![(defaults::FILE.into(), json.into_bytes()), (base, text.into_bytes())];
+        variants.push(Variant { model, resources });
     }
     Ok(variants)
 }
@@ -176,10 +208,10 @@ enum Fmi {
 }
 
 /// Packs `model` for FMI `version`: FMI 2.0 in target/fmu, 3.0 in
-/// target/fmu/fmi3, a variant with its `defaults` file in resources/. The
-/// FMU is written beside its place and renamed into it, so that a reader
-/// never sees half an FMU.
-fn pack(root: &Path, library: &Path, model: &Model, defaults: Option<&str>, version: Fmi) -> Result<PathBuf> {
+/// target/fmu/fmi3, a variant with its `resources` files (its defaults, its
+/// modal model). The FMU is written beside its place and renamed into it, so
+/// that a reader never sees half an FMU.
+fn pack(root: &Path, library: &Path, model: &Model, resources: &[(String, Vec<u8>)], version: Fmi) -> Result<PathBuf> {
     let id = model.identifier;
     let (dir, description, platform) = match version {
         Fmi::V2 => (root.join("target/fmu"), model.description_xml(), "linux64"),
@@ -194,9 +226,9 @@ fn pack(root: &Path, library: &Path, model: &Model, defaults: Option<&str>, vers
     zip.write_all(description.as_bytes())?;
     zip.start_file(format!("binaries/{platform}/{id}.so"), options.unix_permissions(0o755))?;
     zip.write_all(&std::fs::read(library)?)?;
-    if let Some(text) = defaults {
-        zip.start_file(format!("resources/{}", defaults::FILE), options)?;
-        zip.write_all(text.as_bytes())?;
+    for (name, bytes) in resources {
+        zip.start_file(format!("resources/{name}"), options)?;
+        zip.write_all(bytes)?;
     }
     zip.finish()?;
     std::fs::rename(&partial, &path)?;

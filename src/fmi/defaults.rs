@@ -4,9 +4,13 @@
 //! description those start values give, so the variant has its own GUID
 //! (FMI 3.0: instantiation token); at instantiation the library reads the
 //! file back from the resource location and recognises the variant by it.
+//! `fmu-build --modes FILE --name NAME` makes such a file for a modal model
+//! file, which the FMU then carries beside it.
 
-use super::model::{Model, MODELS};
-use super::variables::{Kind, Value};
+use super::model::{Model, MODELS, TAIL_BOOM};
+use super::modes_file;
+use super::variables::{Kind, Value, MODES_FILE};
+use crate::physics::boom::{Boom, BoomConfig};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -31,7 +35,8 @@ pub struct Defaults {
     pub name: String,
     /// Its description, for the modelDescription.
     pub description: String,
-    /// Parameter name → start value (a number, or true/false for a Boolean).
+    /// Parameter name → start value (a number, true/false for a Boolean, a
+    /// JSON string for a String).
     pub start: BTreeMap<String, serde_json::Value>,
 }
 
@@ -67,6 +72,29 @@ impl Defaults {
     }
 }
 
+impl Defaults {
+    /// A variant of TailBoom whose boom is the modal model file `file_name`
+    /// holds (`text`), named `name`: `modes.file` starts at the file, which
+    /// the FMU carries in its resources under that name. The description
+    /// names the model and its digest, so another file's variant has another
+    /// GUID. The file is checked as an instance checks it.
+    pub fn of_modes_file(name: &str, file_name: &str, text: &str) -> Result<Defaults, String> {
+        let model = modes_file::parse(file_name, text)?;
+        let config = BoomConfig { model: Some(model.clone()), ..BoomConfig::default() };
+        Boom::new(config).map_err(|e| format!("{}: {e}", modes_file::quoted(file_name)))?;
+        let f = &model.file;
+        let start = BTreeMap::from([(MODES_FILE.to_string(), serde_json::Value::String(file_name.into()))]);
+        Ok(Defaults {
+            format: FORMAT.into(),
+            version: VERSION,
+            model: TAIL_BOOM.identifier.into(),
+            name: name.into(),
+            description: format!("TailBoom of {}: {} (model sha256 {})", f.name, f.source, model.short_digest()),
+            start,
+        })
+    }
+}
+
 /// A JSON start value as the type of parameter `name`.
 fn value(base: &Model, name: &str, json: &serde_json::Value) -> Result<Value, String> {
     let kind = base.by_name(name).map(|v| v.kind);
@@ -76,6 +104,7 @@ fn value(base: &Model, name: &str, json: &serde_json::Value) -> Result<Value, St
             n.as_i64().and_then(|i| i32::try_from(i).ok()).map(Value::Integer)
         }
         (Some(Kind::Real), serde_json::Value::Number(n)) => n.as_f64().map(Value::Real),
+        (Some(Kind::String), serde_json::Value::String(text)) => Some(Value::String(text.as_str().into())),
         (None, _) => return Err(format!("start.{name}: no such variable in {}", base.identifier)),
         _ => None,
     };
