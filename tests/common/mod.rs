@@ -8,6 +8,7 @@ pub mod cs;
 pub mod fmi3_api;
 pub mod fmi_api;
 pub mod log_lines;
+pub mod modes_file;
 
 use std::io::Read;
 use std::path::{Path, PathBuf};

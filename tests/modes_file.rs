@@ -1,0 +1,447 @@
+//! `modes.file`, the modal model file (issue 17): set and get through the
+//! FMI 2.0 and 3.0 C functions in process (the rlib), every broken file
+//! refused with one line naming the file, the field and its value while
+//! the instance keeps what it had, the warning for a structure parameter
+//! the file overrides, FMU states bound to their model, and the packed
+//! `fmu-build --modes` variant through the `fmi` crate.
+
+use fmi::fmi2::CallbackFunctions;
+use log::{Level, LevelFilter};
+use std::cell::RefCell;
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::path::Path;
+use std::ptr::{null, null_mut};
+use std::sync::Once;
+use tailboom::fmi::abi::fmi3::*;
+use tailboom::fmi::abi::*;
+use tailboom::fmi::model::TAIL_BOOM;
+use tailboom::fmi::variables::by_name;
+
+mod common;
+use common::log_lines::{LINES, RECORDER};
+use common::modes_file::{broken, packed_modes_fmu, temp_dir, valid, write};
+
+const OK: fmi2Status = 0;
+const ERROR: fmi2Status = 3;
+const CO_SIMULATION: c_int = 1;
+
+fn vr(name: &str) -> u32 {
+    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+}
+
+fn text(v: &serde_json::Value) -> String {
+    serde_json::to_string_pretty(v).unwrap()
+}
+
+/// A resources folder with `good.json` (the valid file), `copy.json` (the
+/// same text) and `other.json` (another model: its frequencies scaled).
+fn resources(tag: &str) -> std::path::PathBuf {
+    let dir = temp_dir(tag);
+    write(&dir, "good.json", &text(&valid(1.0)));
+    write(&dir, "copy.json", &text(&valid(1.0)));
+    write(&dir, "other.json", &text(&valid(1.1)));
+    dir
+}
+
+// ---------------------------------------------------------------- FMI 2.0
+
+fn init_logging() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        log::set_logger(&RECORDER).expect("no other logger in this test binary");
+        log::set_max_level(LevelFilter::Trace);
+    });
+}
+
+/// What the instance called `name` logged.
+fn lines(name: &str) -> Vec<(Level, String)> {
+    let all = LINES.lock().unwrap_or_else(|e| e.into_inner());
+    all.iter().filter(|(t, _, _)| t == name).map(|(_, l, m)| (*l, m.clone())).collect()
+}
+
+/// One FMI 2.0 Co-Simulation instance with `dir` as its resources, freed on drop.
+struct Fmu {
+    c: fmi2Component,
+    name: String,
+}
+
+impl Fmu {
+    fn new(name: &str, dir: &Path, logging_on: bool) -> Fmu {
+        init_logging();
+        let cb: &'static CallbackFunctions = Box::leak(Box::new(CallbackFunctions::default()));
+        let callbacks = cb as *const CallbackFunctions as *const fmi2CallbackFunctions;
+        let (cname, guid) = (CString::new(name).unwrap(), CString::new(TAIL_BOOM.guid()).unwrap());
+        let uri = CString::new(format!("file://{}", dir.display())).unwrap();
+        let logging = c_int::from(logging_on);
+        let c = unsafe {
+            fmi2Instantiate(cname.as_ptr(), CO_SIMULATION, guid.as_ptr(), uri.as_ptr(), callbacks, 0, logging)
+        };
+        assert!(!c.is_null(), "fmi2Instantiate({name}): {:?}", lines(name));
+        Fmu { c, name: name.into() }
+    }
+
+    fn set_string(&self, value: &str) -> fmi2Status {
+        let value = CString::new(value).unwrap();
+        unsafe { fmi2SetString(self.c, &vr("modes.file"), 1, &value.as_ptr()) }
+    }
+
+    #[track_caller]
+    fn get_string(&self) -> String {
+        let mut p: fmi2String = null();
+        assert_eq!(unsafe { fmi2GetString(self.c, &vr("modes.file"), 1, &mut p) }, OK, "{:?}", lines(&self.name));
+        assert!(!p.is_null());
+        unsafe { CStr::from_ptr(p) }.to_str().unwrap().to_string()
+    }
+
+    fn enter(&self) {
+        assert_eq!(unsafe { fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(self.c) }, OK);
+    }
+
+    #[track_caller]
+    fn exit(&self) {
+        assert_eq!(unsafe { fmi2ExitInitializationMode(self.c) }, OK, "{:?}", lines(&self.name));
+    }
+
+    #[track_caller]
+    fn step(&self, t: f64) {
+        assert_eq!(unsafe { fmi2DoStep(self.c, t, 1e-3, 1) }, OK, "{:?}", lines(&self.name));
+    }
+
+    fn set_real(&self, name: &str, x: f64) {
+        assert_eq!(unsafe { fmi2SetReal(self.c, &vr(name), 1, &x) }, OK);
+    }
+
+    #[track_caller]
+    fn logged(&self, level: Level, needles: &[&str]) {
+        let found = lines(&self.name);
+        assert!(
+            found.iter().any(|(l, m)| *l == level && needles.iter().all(|n| m.contains(n))),
+            "{}: no {level} line with {needles:?}; logged {found:#?}",
+            self.name
+        );
+    }
+
+    fn state(&self) -> fmi2FMUstate {
+        let mut s: fmi2FMUstate = null_mut();
+        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, OK);
+        s
+    }
+
+    fn restore(&self, s: fmi2FMUstate) -> fmi2Status {
+        unsafe { fmi2SetFMUstate(self.c, s) }
+    }
+
+    fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let mut size = 0;
+        assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) }, OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) }, OK);
+        bytes
+    }
+
+    fn deserialize(&self, bytes: &[u8]) -> fmi2FMUstate {
+        let mut s: fmi2FMUstate = null_mut();
+        let status = unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
+        assert_eq!(status, OK, "{:?}", lines(&self.name));
+        s
+    }
+
+    fn tip(&self) -> f64 {
+        let mut x = f64::NAN;
+        assert_eq!(unsafe { fmi2GetReal(self.c, &vr("tip.w"), 1, &mut x) }, OK);
+        x
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+#[test]
+fn set_and_get_round_trip_and_an_empty_name_clears_the_file() {
+    let dir = resources("round-trip");
+    let fmu = Fmu::new("round-trip", &dir, false);
+    fmu.enter();
+    assert_eq!(fmu.get_string(), "", "the parametric boom by default");
+    assert_eq!(fmu.set_string("good.json"), OK, "{:?}", lines("round-trip"));
+    assert_eq!(fmu.get_string(), "good.json");
+    // the pointer handed out stays valid (and unchanged) until the next GetString
+    let mut p: fmi2String = null();
+    assert_eq!(unsafe { fmi2GetString(fmu.c, &vr("modes.file"), 1, &mut p) }, OK);
+    fmu.set_real("zeta", 0.01);
+    assert_eq!(unsafe { CStr::from_ptr(p) }.to_str(), Ok("good.json"));
+    // an absolute path, and one relative to the working directory (the package root)
+    let absolute = dir.join("other.json");
+    assert_eq!(fmu.set_string(absolute.to_str().unwrap()), OK, "{:?}", lines("round-trip"));
+    assert_eq!(fmu.get_string(), absolute.to_str().unwrap());
+    let relative = format!("target/tailboom-modes-relative-{}.json", std::process::id());
+    write(Path::new("."), &relative, &text(&valid(1.0)));
+    assert_eq!(fmu.set_string(&relative), OK, "{:?}", lines("round-trip"));
+    std::fs::remove_file(&relative).unwrap();
+    assert_eq!(fmu.set_string(""), OK);
+    assert_eq!(fmu.get_string(), "");
+    fmu.exit();
+    fmu.step(0.0);
+}
+
+#[test]
+fn every_broken_file_is_refused_by_file_field_and_value_and_nothing_is_lost() {
+    let dir = resources("broken");
+    let fmu = Fmu::new("broken", &dir, false);
+    fmu.enter();
+    assert_eq!(fmu.set_string("good.json"), OK);
+    let cases = broken();
+    assert_eq!(cases.len(), 10);
+    for case in &cases {
+        write(&dir, case.file, &case.text);
+        let before = lines("broken").len();
+        assert_eq!(fmu.set_string(case.file), ERROR, "{} accepted", case.file);
+        let new = &lines("broken")[before..];
+        assert_eq!(new.len(), 1, "{}: one line, not {new:?}", case.file);
+        let (level, line) = &new[0];
+        assert_eq!(*level, Level::Error);
+        assert!(line.starts_with(&format!("fmi2SetString: modes.file \"{}\": ", case.file)), "{line}");
+        for needle in case.needles {
+            assert!(line.contains(needle), "{}: {line:?} lacks {needle:?}", case.file);
+        }
+        assert_eq!(fmu.get_string(), "good.json", "{}: the value before is kept", case.file);
+    }
+    assert_eq!(fmu.set_string("nope.json"), ERROR);
+    let cwd = std::env::current_dir().unwrap();
+    let looked = format!("modes.file \"nope.json\": no such file (looked in {} and {})", dir.display(), cwd.display());
+    fmu.logged(Level::Error, &["fmi2SetString", &looked]);
+    assert_eq!(fmu.get_string(), "good.json");
+    // and the instance goes on: it initialises and steps with the file it kept
+    fmu.exit();
+    fmu.step(0.0);
+    assert!(fmu.tip().is_finite());
+}
+
+#[test]
+fn the_file_is_fixed_after_initialization() {
+    let dir = resources("fixed");
+    let fmu = Fmu::new("fixed", &dir, false);
+    fmu.enter();
+    assert_eq!(fmu.set_string("good.json"), OK);
+    fmu.exit();
+    assert_eq!(fmu.set_string("other.json"), ERROR);
+    fmu.logged(
+        Level::Error,
+        &["fmi2SetString: modes.file is a fixed parameter: set it before fmi2ExitInitializationMode"],
+    );
+    assert_eq!(fmu.get_string(), "good.json");
+    assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+    fmu.enter();
+    assert_eq!(fmu.get_string(), "", "a reset returns to the start value");
+}
+
+#[test]
+fn null_and_foreign_strings_are_refused_with_a_line() {
+    let dir = resources("null");
+    let fmu = Fmu::new("null", &dir, false);
+    fmu.enter();
+    let modes = vr("modes.file");
+    unsafe {
+        assert_eq!(fmi2SetString(fmu.c, &modes, 1, &null()), ERROR);
+        fmu.logged(Level::Error, &["fmi2SetString", "value[0] is NULL"]);
+        assert_eq!(fmi2SetString(fmu.c, &modes, 1, null()), ERROR);
+        fmu.logged(Level::Error, &["fmi2SetString", "value is NULL"]);
+        let latin1 = [0xe9u8 as c_char, 0];
+        assert_eq!(fmi2SetString(fmu.c, &modes, 1, &latin1.as_ptr()), ERROR);
+        fmu.logged(Level::Error, &["fmi2SetString", "value[0] is not UTF-8"]);
+        assert_eq!(fmi2GetString(fmu.c, &modes, 1, null_mut()), ERROR);
+        fmu.logged(Level::Error, &["fmi2GetString", "value is NULL"]);
+        let mut x = 0.0;
+        assert_eq!(fmi2GetReal(fmu.c, &modes, 1, &mut x), ERROR);
+        fmu.logged(Level::Error, &["fmi2GetReal", "is modes.file, of type String, not Real"]);
+        let c = c"x".as_ptr();
+        assert_eq!(fmi2SetString(fmu.c, &vr("D1"), 1, &c), ERROR);
+        fmu.logged(Level::Error, &["fmi2SetString", "is D1, of type Real, not String"]);
+    }
+    assert_eq!(fmu.get_string(), "");
+    fmu.exit();
+}
+
+#[test]
+fn a_structure_parameter_set_beside_a_file_draws_a_warning() {
+    let dir = resources("warning");
+    let fmu = Fmu::new("warning", &dir, true);
+    fmu.enter();
+    fmu.set_real("D1", 0.5);
+    fmu.set_real("mass[2].z", 0.1);
+    fmu.set_real("zeta", 0.02);
+    assert_eq!(fmu.set_string("good.json"), OK);
+    fmu.exit();
+    let file = "the boom's structure comes from modes.file \"good.json\"";
+    fmu.logged(Level::Warn, &[&format!("D1 has no effect: {file}")]);
+    fmu.logged(Level::Warn, &[&format!("mass[2].z has no effect: {file}")]);
+    fmu.logged(Level::Info, &[file, "\"test boom\" (tests/common/modes_file.rs), 4 modes, sha256 "]);
+    let warned: Vec<String> = lines("warning")
+        .into_iter()
+        .filter(|(l, m)| *l == Level::Warn && m.contains("no effect"))
+        .map(|(_, m)| m)
+        .collect();
+    assert_eq!(warned.len(), 2, "only what was set, and only structure: {warned:?}");
+
+    // without a file, D1 is the boom's
+    let plain = Fmu::new("warning-plain", &dir, true);
+    plain.enter();
+    plain.set_real("D1", 0.5);
+    plain.exit();
+    assert!(lines("warning-plain").iter().all(|(_, m)| !m.contains("no effect")));
+}
+
+#[test]
+fn an_fmu_state_is_restored_only_where_its_model_is() {
+    let dir = resources("states");
+    let instance = |name: &str, file: &str| {
+        let fmu = Fmu::new(name, &dir, false);
+        fmu.enter();
+        assert_eq!(fmu.set_string(file), OK);
+        fmu.set_real("F_tip_z", 1000.0);
+        fmu.exit();
+        fmu.step(0.0);
+        fmu
+    };
+    let (good, plain, other, copy) = (
+        instance("s-good", "good.json"),
+        instance("s-plain", ""),
+        instance("s-other", "other.json"),
+        instance("s-copy", "copy.json"),
+    );
+    let from_good = good.state();
+    let bytes = good.serialize(from_good);
+    assert_eq!(u32::from_le_bytes(bytes[8..12].try_into().unwrap()), 6, "format version 6");
+    assert!(bytes.windows(9).any(|w| w == b"good.json"), "the String value is in the bytes");
+
+    let good_model = "modes.file \"good.json\" (sha256 ";
+    let tip = plain.tip();
+    assert_eq!(plain.restore(from_good), ERROR);
+    plain.logged(
+        Level::Error,
+        &["fmi2SetFMUstate: the FMU state is of ", good_model, "the parametric boom (no modes.file)"],
+    );
+    assert_eq!((plain.tip(), plain.get_string()), (tip, String::new()), "the instance is unchanged");
+    plain.step(1e-3);
+
+    assert_eq!(other.restore(from_good), ERROR);
+    other.logged(Level::Error, &[good_model, "this instance uses modes.file \"other.json\" (sha256 "]);
+    let bytes_state = other.deserialize(&bytes);
+    assert_eq!(other.restore(bytes_state), ERROR, "the byte form carries the model too");
+    assert_eq!(other.get_string(), "other.json");
+
+    let from_plain = plain.state();
+    assert_eq!(good.restore(from_plain), ERROR);
+    good.logged(
+        Level::Error,
+        &["the FMU state is of the parametric boom (no modes.file), this instance uses", good_model],
+    );
+
+    // the same model under another name: the state fits, and brings its name
+    assert_eq!(copy.restore(from_good), OK, "{:?}", lines("s-copy"));
+    assert_eq!(copy.get_string(), "good.json");
+    copy.step(1e-3);
+}
+
+// ---------------------------------------------------------------- FMI 3.0
+
+thread_local! {
+    static LOG3: RefCell<Vec<(i32, String)>> = const { RefCell::new(Vec::new()) };
+}
+
+unsafe extern "C" fn logger3(_env: *mut c_void, status: i32, _category: *const c_char, message: *const c_char) {
+    // SAFETY: the FMU passes a NUL-terminated message.
+    let message = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
+    LOG3.with(|log| log.borrow_mut().push((status, message)));
+}
+
+#[test]
+fn fmi3_sets_and_gets_the_file_and_refuses_a_broken_one() {
+    let dir = resources("fmi3");
+    let (name, token) = (CString::new("fmi3").unwrap(), CString::new(TAIL_BOOM.token()).unwrap());
+    let path = CString::new(dir.to_str().unwrap()).unwrap();
+    let c = unsafe {
+        let (n, t, p) = (name.as_ptr(), token.as_ptr(), path.as_ptr());
+        fmi3InstantiateCoSimulation(n, t, p, 0, 1, 0, 0, null(), 0, null_mut(), Some(logger3), null())
+    };
+    assert!(!c.is_null());
+    let modes = vr("modes.file");
+    let get = || {
+        let mut p: *const c_char = null();
+        assert_eq!(unsafe { fmi3GetString(c, &modes, 1, &mut p, 1) }, OK);
+        unsafe { CStr::from_ptr(p) }.to_str().unwrap().to_string()
+    };
+    let set = |s: &str| {
+        let s = CString::new(s).unwrap();
+        unsafe { fmi3SetString(c, &modes, 1, &s.as_ptr(), 1) }
+    };
+    unsafe {
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(set("good.json"), OK);
+        assert_eq!(get(), "good.json");
+        let case = &broken()[6];
+        write(&dir, case.file, &case.text);
+        assert_eq!(set(case.file), ERROR);
+        let (status, line) = LOG3.with(|l| l.borrow().last().cloned()).unwrap();
+        assert_eq!(status, ERROR);
+        assert!(line.starts_with("fmi3SetString: modes.file \"frequency.json\": modes[3].frequency_hz = -2"), "{line}");
+        assert_eq!(get(), "good.json");
+        assert_eq!(fmi3ExitInitializationMode(c), OK);
+        assert_eq!(set(""), ERROR, "fixed");
+        fmi3FreeInstance(c);
+    }
+}
+
+// ---------------------------------------------------------------- packed
+
+/// `fmu-build --modes FILE --name NAME`: the FMU carries the file, starts
+/// from it, and its GUID is the file's; a broken file is refused by name.
+#[test]
+fn a_packed_modes_variant_starts_from_its_file_under_a_guid_of_its_own() {
+    use fmi::fmi2::instance::{CoSimulation, Common};
+    use fmi::traits::FmiImport;
+    let dir = temp_dir("packed");
+    let file = write(&dir, "boom.json", &text(&valid(1.0)));
+    let (fmu2, fmu3) = packed_modes_fmu(&file, "ModesTestBoom");
+    assert!(fmu3.exists(), "{}", fmu3.display());
+    let imp: fmi::fmi2::import::Fmi2Import = fmi::import::from_path(&fmu2).expect("import");
+    let md = imp.model_description();
+    assert_eq!(md.model_name, "ModesTestBoom");
+    assert!(md
+        .description
+        .as_deref()
+        .unwrap_or_default()
+        .starts_with("TailBoom of test boom: tests/common/modes_file.rs (model sha256 "));
+    assert_ne!(md.guid, TAIL_BOOM.guid());
+    let resources = imp.resource_path();
+    assert_eq!(std::fs::read_to_string(resources.join("boom.json")).unwrap(), text(&valid(1.0)));
+
+    let mut inst = imp.instantiate_cs("packed", false, true).expect("instantiate");
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    let modes = imp.model_description().model_variable_by_name("modes.file").unwrap().value_reference;
+    let mut got = [CString::default()];
+    inst.get_string(&[modes], &mut got).unwrap();
+    assert_eq!(got[0].to_str(), Ok("boom.json"), "the start value names the file in resources/");
+    inst.exit_initialization_mode().unwrap();
+    inst.do_step(0.0, 1e-3, true).unwrap();
+    drop(inst);
+
+    // another file under the same name: another GUID
+    write(&dir, "boom.json", &text(&valid(1.1)));
+    let (again, _) = packed_modes_fmu(&file, "ModesTestBoom2");
+    let again: fmi::fmi2::import::Fmi2Import = fmi::import::from_path(&again).expect("import");
+    assert_ne!(again.model_description().guid, md.guid);
+
+    let case = &broken()[6];
+    let bad = write(&dir, case.file, &case.text);
+    let (ok, stderr) = common::modes_file::fmu_build(&["--modes", bad.to_str().unwrap(), "--name", "Bad"]);
+    assert!(!ok, "a broken file packed");
+    assert!(
+        stderr.contains("modes.file \"frequency.json\": modes[3].frequency_hz = -2: must be finite and > 0 [Hz]"),
+        "{stderr}"
+    );
+}
