@@ -268,7 +268,7 @@ impl Instance {
         for w in &warnings {
             self.log(Status::Warning, w);
         }
-        self.report_model_file();
+        self.report_model_file(boom);
         Ok(())
     }
 
@@ -354,11 +354,8 @@ impl Instance {
                 (Role::Time, _, _) => Value::Real(self.time()),
                 _ => self.values[var.vr as usize].clone().expect("parameters and inputs hold values"),
             };
-            // A modal model file may not give a calculated parameter (GJ without a
-            // section, say): it reads NaN.
-            let not_given = matches!(var.role, Role::Calculated(_)) && self.file.is_some();
             if let Value::Real(x) = value {
-                if !x.is_finite() && !(not_given && x.is_nan()) {
+                if !x.is_finite() && !(x.is_nan() && self.not_given(var.role)) {
                     return refuse(format!(
                         "{} = {x}: the model overflowed (parameters or inputs out of range)",
                         var.name
@@ -533,7 +530,7 @@ impl Instance {
             let Some(d) = rates.output(output, *order as u32) else {
                 return refuse(format!("{} offers no derivatives", var.name));
             };
-            if !d.is_finite() {
+            if !d.is_finite() && !(d.is_nan() && self.not_given(var.role)) {
                 return refuse(format!("derivative of {} = {d}: the model overflowed", var.name));
             }
             *slot = d;

@@ -6,7 +6,9 @@
 use super::{refuse, Instance, ModalModel, Outcome, Status};
 use crate::fmi::modes_file;
 use crate::fmi::snapshot::Snapshot;
-use crate::fmi::variables::{Kind, Value, MODES_FILE};
+use crate::fmi::variables::{Kind, Role, Value, MODES_FILE};
+use crate::physics::boom::{Boom, MAX_MODES};
+use crate::physics::structure::Plane;
 use std::ffi::CString;
 use std::sync::Arc;
 
@@ -30,6 +32,18 @@ impl Instance {
         Ok(())
     }
 
+    /// Whether a variable of `role` reads what the modal model file does not
+    /// give, NaN by design rather than by overflow: a calculated parameter it
+    /// holds no data for (GJ, I), and without a section every strain and stress.
+    pub(super) fn not_given(&self, role: Role) -> bool {
+        let Some(model) = &self.file else { return false };
+        match role {
+            Role::Calculated(_) => true,
+            Role::Output(output) => output.is_strain() && model.file.section.is_none(),
+            _ => false,
+        }
+    }
+
     /// The name `modes.file` holds in `values` ("" without the variable).
     fn file_name(&self, values: &[Option<Value>]) -> Arc<str> {
         let value = self.model.by_name(MODES_FILE).and_then(|v| values[v.vr as usize].clone());
@@ -42,18 +56,37 @@ impl Instance {
     /// At initialization with a modal model file: a line naming the model,
     /// and a warning for each structure parameter the master set, which
     /// the file overrides.
-    pub(super) fn report_model_file(&self) {
+    pub(super) fn report_model_file(&self, boom: &Boom) {
         let Some(model) = &self.file else { return };
         let name = modes_file::quoted(&self.file_name(&self.values));
         let f = &model.file;
+        let kept: usize = Plane::ALL.iter().map(|&p| boom.modes(p).len()).sum();
+        let dropped = match f.modes.len() - kept.min(f.modes.len()) {
+            0 => String::new(),
+            n => format!(", {n} dropped (each plane keeps its lowest {MAX_MODES})"),
+        };
         let line = format!(
-            "the boom's structure comes from {name}: {:?} ({}), {} modes, sha256 {}",
+            "the boom's structure comes from {name}: {:?} ({}), {kept} of its {} modes kept{dropped}, sha256 {}",
             f.name,
             f.source,
             f.modes.len(),
             model.short_digest()
         );
         self.log(Status::Ok, &line);
+        if f.section.is_none() {
+            let strains: Vec<&str> = self
+                .model
+                .table()
+                .iter()
+                .filter(|v| v.kind == Kind::Real)
+                .filter_map(|v| match v.role {
+                    Role::Output(o) if o.is_strain() => Some(v.name.as_str()),
+                    _ => None,
+                })
+                .collect();
+            let why = format!("{name} has no section: the strain and stress outputs read NaN ({})", strains.join(", "));
+            self.log(Status::Warning, &why);
+        }
         let overridden = self.model.table().iter().filter(|v| v.structure && self.set_by_master[v.vr as usize]);
         for var in overridden {
             self.log(Status::Warning, &format!("{} has no effect: the boom's structure comes from {name}", var.name));

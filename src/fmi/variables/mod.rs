@@ -200,6 +200,18 @@ impl Output {
     pub fn has_feedthrough(self) -> bool {
         !self.feedthrough().is_empty()
     }
+
+    /// Whether the output is a strain or a stress, which needs the section.
+    pub fn is_strain(self) -> bool {
+        matches!(
+            self,
+            Output::RootStrain(_)
+                | Output::RootShearStress
+                | Output::RootStrainMax
+                | Output::GaugeStrain(..)
+                | Output::GaugeStrainMax(_)
+        )
+    }
 }
 
 /// Derived beam data (calculated parameters).
