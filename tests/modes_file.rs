@@ -105,7 +105,12 @@ impl Fmu {
 
     #[track_caller]
     fn step(&self, t: f64) {
-        assert_eq!(unsafe { fmi2DoStep(self.c, t, 1e-3, 1) }, OK, "{:?}", lines(&self.name));
+        self.step_by(t, 1e-3);
+    }
+
+    #[track_caller]
+    fn step_by(&self, t: f64, h: f64) {
+        assert_eq!(unsafe { fmi2DoStep(self.c, t, h, 1) }, OK, "{:?}", lines(&self.name));
     }
 
     fn set_real(&self, name: &str, x: f64) {
@@ -278,7 +283,7 @@ fn a_structure_parameter_set_beside_a_file_draws_a_warning() {
     let file = "the boom's structure comes from modes.file \"good.json\"";
     fmu.logged(Level::Warn, &[&format!("D1 has no effect: {file}")]);
     fmu.logged(Level::Warn, &[&format!("mass[2].z has no effect: {file}")]);
-    fmu.logged(Level::Info, &[file, "\"test boom\" (tests/common/modes_file.rs), 4 modes, sha256 "]);
+    fmu.logged(Level::Info, &[file, "\"test boom\" (tests/common/modes_file.rs), 4 of its 4 modes kept, sha256 "]);
     let warned: Vec<String> = lines("warning")
         .into_iter()
         .filter(|(l, m)| *l == Level::Warn && m.contains("no effect"))
@@ -344,6 +349,93 @@ fn an_fmu_state_is_restored_only_where_its_model_is() {
     assert_eq!(copy.restore(from_good), OK, "{:?}", lines("s-copy"));
     assert_eq!(copy.get_string(), "good.json");
     copy.step(1e-3);
+}
+
+/// The parametric boom of variant 3 written as a file and read back through
+/// `modes.file` runs as the parametric FMU does, under the built-in rotor load
+/// and a tip load: every output to the cubic's accuracy at 200 intervals.
+#[test]
+fn a_parametric_boom_read_back_from_its_file_runs_as_the_parametric_fmu() {
+    use tailboom::physics::model_file::ModalModel;
+    let gamma = -0.02914;
+    let config =
+        tailboom::BoomConfig { geometry: tailboom::BoomGeometry { gamma, ..Default::default() }, ..Default::default() };
+    let boom = tailboom::Boom::new(config).unwrap();
+    let file = ModalModel::of_boom(&boom, "variant 3", 200).unwrap();
+    let dir = temp_dir("numeric");
+    write(&dir, "variant3.json", &serde_json::to_string(&file).unwrap());
+    let start = |name: &str, file: &str| {
+        let fmu = Fmu::new(name, &dir, false);
+        fmu.enter();
+        if file.is_empty() {
+            fmu.set_real("gamma", gamma);
+        } else {
+            assert_eq!(fmu.set_string(file), OK, "{:?}", lines(name));
+        }
+        assert_eq!(unsafe { fmi2SetBoolean(fmu.c, &vr("rotor.enabled"), 1, &1) }, OK);
+        fmu.set_real("zeta", 0.01);
+        fmu.exit();
+        fmu
+    };
+    let (parametric, read_back) = (start("n-parametric", ""), start("n-file", "variant3.json"));
+    let outputs = ["tip.w", "tip.w_dot", "root.M", "root.Q", "root.strain", "gauge[2].strain", "w[7]", "q[2]"];
+    let read = |fmu: &Fmu, names: &[&str]| -> Vec<f64> {
+        let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+        let mut out = vec![f64::NAN; vrs.len()];
+        assert_eq!(unsafe { fmi2GetReal(fmu.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, OK, "{names:?}");
+        out
+    };
+    let h = 1.0 / (360.0 * 6.023);
+    let (mut signal, mut error) = (vec![0.0_f64; outputs.len()], vec![0.0_f64; outputs.len()]);
+    for k in 0..1500 {
+        let t = k as f64 * h;
+        for fmu in [&parametric, &read_back] {
+            fmu.set_real("F_tip_z", 200.0 * (40.0 * t).sin());
+            fmu.step_by(t, h);
+        }
+        let (want, got) = (read(&parametric, &outputs), read(&read_back, &outputs));
+        for j in 0..outputs.len() {
+            signal[j] = signal[j].max(want[j].abs());
+            error[j] = error[j].max((got[j] - want[j]).abs());
+        }
+    }
+    for (j, name) in outputs.iter().enumerate() {
+        assert!(signal[j] > 0.0, "{name} moved");
+        assert!(error[j] <= 1e-8 * signal[j], "{name}: error {:e} of {:e}", error[j], signal[j]);
+    }
+    let calculated = ["f[1]", "f[2]", "f[4]", "f_lat[1]", "f_tor[1]", "m_total", "D", "m_L", "EI"];
+    for (name, (a, b)) in
+        calculated.iter().zip(read(&parametric, &calculated).into_iter().zip(read(&read_back, &calculated)))
+    {
+        assert!((a - b).abs() <= 1e-9 * a.abs(), "{name}: parametric {a}, from the file {b}");
+    }
+    assert!(read(&read_back, &["I", "GJ"]).iter().all(|x| x.is_nan()), "the file holds neither: NaN, read OK");
+}
+
+/// A file without a section moves and loads the boom, but gives no strain:
+/// those outputs read NaN (not 0), and the initialisation log says so.
+#[test]
+fn without_a_section_the_strains_read_nan_and_a_warning_says_why() {
+    let dir = temp_dir("no-section");
+    let mut model = valid(1.0);
+    model["section"] = serde_json::Value::Null;
+    write(&dir, "bare.json", &text(&model));
+    let fmu = Fmu::new("no-section", &dir, true);
+    fmu.enter();
+    assert_eq!(fmu.set_string("bare.json"), OK, "{:?}", lines("no-section"));
+    fmu.set_real("F_tip_z", 500.0);
+    fmu.exit();
+    fmu.logged(
+        Level::Warn,
+        &["modes.file \"bare.json\" has no section: the strain and stress outputs read NaN", "root.tau"],
+    );
+    fmu.step(0.0);
+    let names = ["root.strain", "root.strain_max", "gauge[1].strain", "root.tau", "tip.w", "root.M"];
+    let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+    let mut out = [0.0; 6];
+    assert_eq!(unsafe { fmi2GetReal(fmu.c, vrs.as_ptr(), 6, out.as_mut_ptr()) }, OK, "{:?}", lines("no-section"));
+    assert!(out[..4].iter().all(|x| x.is_nan()), "{out:?}");
+    assert!(out[4] != 0.0 && out[4].is_finite() && out[5].is_finite(), "{out:?}");
 }
 
 // ---------------------------------------------------------------- FMI 3.0
@@ -426,6 +518,13 @@ fn a_packed_modes_variant_starts_from_its_file_under_a_guid_of_its_own() {
     let mut got = [CString::default()];
     inst.get_string(&[modes], &mut got).unwrap();
     assert_eq!(got[0].to_str(), Ok("boom.json"), "the start value names the file in resources/");
+    let calculated = ["f[1]", "f[2]", "f_lat[1]", "f_tor[1]", "m_total"]
+        .map(|n| imp.model_description().model_variable_by_name(n).unwrap().value_reference);
+    let mut values = [0.0; 5];
+    inst.get_real(&calculated, &mut values).unwrap();
+    let given = [7.8, 48.7, 7.8, 129.5, 130.0];
+    let close = values.iter().zip(given).all(|(v, f)| (v - f).abs() <= 1e-12 * f);
+    assert!(close, "the boom is the file's, read at instantiation: {values:?}, not {given:?}");
     inst.exit_initialization_mode().unwrap();
     inst.do_step(0.0, 1e-3, true).unwrap();
     drop(inst);
