@@ -355,7 +355,8 @@ impl Instance {
                 _ => self.values[var.vr as usize].clone().expect("parameters and inputs hold values"),
             };
             if let Value::Real(x) = value {
-                if !x.is_finite() && !(x.is_nan() && self.not_given(var.role)) {
+                let given_nan = x.is_nan() && self.not_given(var.role);
+                if !(x.is_finite() || given_nan) {
                     return refuse(format!(
                         "{} = {x}: the model overflowed (parameters or inputs out of range)",
                         var.name
@@ -530,7 +531,8 @@ impl Instance {
             let Some(d) = rates.output(output, *order as u32) else {
                 return refuse(format!("{} offers no derivatives", var.name));
             };
-            if !d.is_finite() && !(d.is_nan() && self.not_given(var.role)) {
+            let given_nan = d.is_nan() && self.not_given(var.role);
+            if !(d.is_finite() || given_nan) {
                 return refuse(format!("derivative of {} = {d}: the model overflowed", var.name));
             }
             *slot = d;

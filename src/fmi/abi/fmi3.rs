@@ -51,6 +51,7 @@ unsafe fn text(p: fmi3String) -> Option<String> {
 }
 
 /// Both instantiate functions: `extra` is a Co-Simulation argument refused.
+#[allow(clippy::too_many_arguments)] // the C functions' own, passed on
 unsafe fn instantiate(
     name: fmi3String,
     token: fmi3String,

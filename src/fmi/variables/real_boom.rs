@@ -14,13 +14,12 @@ pub(super) fn real_boom(b: &mut Builder) {
          the section formulas evaluated at each x",
     )
     .structure();
-    for k in 0..MASSES {
-        let n = k + 1;
+    for (n, [set_mass, set_station, set_rotary]) in (1..).zip(MASS_SETTERS) {
         b.real_parameter(
             &format!("mass[{n}].m"),
             Some("kg"),
             0.0,
-            MASS_SETTERS[k][0],
+            set_mass,
             &format!(
                 "Concentrated mass {n} (tail rotor, gearbox, fin...), on the boom axis or offset by y, z; 0 = none"
             ),
@@ -31,7 +30,7 @@ pub(super) fn real_boom(b: &mut Builder) {
             &format!("mass[{n}].x"),
             Some("m"),
             4.0,
-            MASS_SETTERS[k][1],
+            set_station,
             &format!("Station of mass {n} from the root, 0 < x <= L (checked when the mass is present)"),
         )
         .structure();
@@ -39,7 +38,7 @@ pub(super) fn real_boom(b: &mut Builder) {
             &format!("mass[{n}].J"),
             Some("kg.m2"),
             0.0,
-            MASS_SETTERS[k][2],
+            set_rotary,
             &format!(
                 "Rotary inertia of mass {n} about the bending axes through its own centre of gravity \
                  (it resists the slopes w', v'); the model adds its offset's parallel-axis terms"

@@ -22,14 +22,12 @@ pub(super) fn three_axes(b: &mut Builder) {
     )
     .structure()
     .range(1.0, MAX_MODES as f64);
-    for k in 0..MASSES {
+    for (n, set_polar) in (1..).zip(POLAR_SETTERS) {
         let doc = format!(
-            "Polar inertia of mass {} about the x axis through its own centre of gravity (it resists the twist); \
-             the model adds its offset's parallel-axis terms",
-            k + 1
+            "Polar inertia of mass {n} about the x axis through its own centre of gravity (it resists the twist); \
+             the model adds its offset's parallel-axis terms"
         );
-        b.real_parameter(&format!("mass[{}].Jx", k + 1), Some("kg.m2"), 0.0, POLAR_SETTERS[k], &doc).structure().min =
-            Some(0.0);
+        b.real_parameter(&format!("mass[{n}].Jx"), Some("kg.m2"), 0.0, set_polar, &doc).structure().min = Some(0.0);
     }
     b.real_parameter(
         "root.complianceLat",

@@ -18,8 +18,10 @@ use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 use std::collections::HashMap;
 
-/// Units: name, SI base exponents (kg, m, s, rad) and display units (name, factor).
-const UNITS: &[(&str, [i32; 4], &[(&str, f64)])] = &[
+/// A unit: its name, SI base exponents (kg, m, s, rad) and display units (name, factor).
+type Unit = (&'static str, [i32; 4], &'static [(&'static str, f64)]);
+
+const UNITS: &[Unit] = &[
     ("1", [0, 0, 0, 0], &[]),
     ("m/m", [0, 0, 0, 0], &[("µε", 1e6)]),
     ("m", [0, 1, 0, 0], &[("mm", 1e3)]),
