@@ -7,6 +7,7 @@ use anyhow::{anyhow, bail, Context, Result};
 use std::f64::consts::TAU;
 use tailboom::fmi::variables::{by_name, Kind, Role, Value};
 use tailboom::modes::root;
+use tailboom::physics::model_file::Model;
 use tailboom::{Boom, BoomConfig, BoomGeometry, Roots, Section};
 
 impl BeamArgs {
@@ -110,9 +111,12 @@ pub fn configured(beam: &BeamArgs, params: &Params) -> Result<BoomConfig> {
                 "false" | "0" => false,
                 _ => bail!("{name} = {text:?}: not a boolean"),
             }),
-            // modes.file: these commands compute the parametric boom's modes
+            // modes.file: the boom of a modal model file, read here as the FMU reads it
             Kind::String => {
-                bail!("{name}: `modes` and `campbell` take no modal model file; `simulate` passes it to the FMU")
+                let read = std::fs::read_to_string(text).with_context(|| format!("{name} = {text:?}"))?;
+                let model = Model::parse(&read).map_err(|e| anyhow!("{name} = {text:?}: {e}"))?;
+                config.model = Some(std::sync::Arc::new(model));
+                continue;
             }
         };
         apply(&mut config, value).map_err(|e| anyhow!("{e}"))?;
