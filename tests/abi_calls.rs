@@ -6,10 +6,9 @@
 //! the `log` crate) naming the function or the variable.
 
 use fmi::fmi2::CallbackFunctions;
-use log::{Level, LevelFilter};
+use log::Level;
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::ptr::{null, null_mut};
-use std::sync::Once;
 use tailboom::fmi::abi::*;
 use tailboom::fmi::variables::by_name;
 use tailboom::fmi::xml::guid;
@@ -22,21 +21,9 @@ const MODEL_EXCHANGE: c_int = 0;
 // ---------------------------------------------------------------- logging
 
 mod common;
-use common::log_lines::{LINES, RECORDER};
+use common::log_lines::{init_logging, lines};
 
-fn init_logging() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        log::set_logger(&RECORDER).expect("no other logger in this test binary");
-        log::set_max_level(LevelFilter::Trace);
-    });
-}
 
-/// The messages logged so far by the instance called `name`.
-fn lines(name: &str) -> Vec<(Level, String)> {
-    let all = LINES.lock().unwrap_or_else(|e| e.into_inner());
-    all.iter().filter(|(t, _, _)| t == name).map(|(_, l, m)| (*l, m.clone())).collect()
-}
 
 /// Asserts that `name` logged an error line containing every one of `needles`.
 #[track_caller]

@@ -133,7 +133,8 @@ fn a_mode_takes_its_own_damping_parameter_then_the_files_then_zeta() {
 #[test]
 fn every_broken_rule_is_refused_by_its_field_and_value() {
     use serde_json::json;
-    let cases: Vec<(&str, Box<dyn Fn(&mut serde_json::Value)>)> = vec![
+    type Breaks = Box<dyn Fn(&mut serde_json::Value)>;
+    let cases: Vec<(&str, Breaks)> = vec![
         ("format", Box::new(|f| f["format"] = json!("tailboom-defaults"))),
         ("version", Box::new(|f| f["version"] = json!(2))),
         ("stations[3]", Box::new(|f| f["stations"][3] = json!(0.1))),
@@ -220,4 +221,70 @@ fn nastrans_modes_hold_a_static_tip_load_as_the_beam_does() {
     }
     // The lateral plane and the twist carry nothing.
     assert!(sim.plane(Plane::Torsion).tip_deflection().abs() < 1e-12);
+}
+
+mod fuzz {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// The default boom's file at 20 intervals, as text.
+    fn text() -> String {
+        default_file().to_string()
+    }
+
+    /// Reads `text` as the FMU does; when it parses, builds the boom and
+    /// steps it once under a tip load: nothing may panic, and a boom that
+    /// builds gives finite outputs.
+    fn survives(text: &str) -> Result<(), TestCaseError> {
+        let Ok(model) = Model::parse(text) else { return Ok(()) };
+        let config = BoomConfig { model: Some(Arc::new(model)), gauges: [0.0; GAUGES], ..BoomConfig::default() };
+        let Ok(mut sim) = Simulation::new(config) else { return Ok(()) };
+        sim.plane_mut(Plane::Vertical).set_point_loads(0.0, 100.0);
+        sim.step(1e-3);
+        let tip = sim.plane(Plane::Vertical).tip_deflection();
+        prop_assert!(tip.is_finite(), "tip deflection {tip}");
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 300, failure_persistence: None, ..ProptestConfig::default() })]
+
+        /// Bytes of a valid file changed, cut or inserted anywhere.
+        #[test]
+        fn a_damaged_file_is_refused_or_read_never_a_panic(
+            edits in proptest::collection::vec((any::<prop::sample::Index>(), any::<u8>(), 0..3u8), 1..8),
+            cut in any::<prop::sample::Index>(),
+        ) {
+            let mut bytes = text().into_bytes();
+            for (at, byte, kind) in edits {
+                let i = at.index(bytes.len());
+                match kind {
+                    0 => bytes[i] = byte,
+                    1 => bytes.insert(i, byte),
+                    _ => { bytes.remove(i); }
+                }
+            }
+            if cut.index(4) == 0 {
+                bytes.truncate(cut.index(bytes.len()));
+            }
+            survives(&String::from_utf8_lossy(&bytes))?;
+        }
+
+        /// Any number in any numeric field: refused by name, or a boom that runs.
+        #[test]
+        fn any_number_anywhere_is_refused_or_runs(
+            path in prop::sample::select(vec![
+                "/length", "/stations/3", "/mass/total", "/mass/distributed/5", "/mass/polar/0",
+                "/section/EI_z/2", "/section/c_y/20", "/modes/0/frequency_hz", "/modes/1/generalised_mass",
+                "/modes/2/damping", "/modes/3/w/7", "/modes/0/w_slope/0", "/modes/5/phi/20",
+            ]),
+            value in prop_oneof![any::<f64>(), -1e3..1e3f64, Just(0.0), Just(-0.0), Just(f64::MIN_POSITIVE), Just(1e300)],
+        ) {
+            let mut file = default_file();
+            if let Some(slot) = file.pointer_mut(path) {
+                *slot = serde_json::Number::from_f64(value).map_or(serde_json::Value::Null, serde_json::Value::Number);
+            }
+            survives(&file.to_string())?;
+        }
+    }
 }

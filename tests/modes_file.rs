@@ -6,19 +6,18 @@
 //! `fmu-build --modes` variant through the `fmi` crate.
 
 use fmi::fmi2::CallbackFunctions;
-use log::{Level, LevelFilter};
+use log::Level;
 use std::cell::RefCell;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::Path;
 use std::ptr::{null, null_mut};
-use std::sync::Once;
 use tailboom::fmi::abi::fmi3::*;
 use tailboom::fmi::abi::*;
 use tailboom::fmi::model::TAIL_BOOM;
 use tailboom::fmi::variables::by_name;
 
 mod common;
-use common::log_lines::{LINES, RECORDER};
+use common::log_lines::{init_logging, lines};
 use common::modes_file::{broken, packed_modes_fmu, temp_dir, valid, write};
 
 const OK: fmi2Status = 0;
@@ -45,19 +44,7 @@ fn resources(tag: &str) -> std::path::PathBuf {
 
 // ---------------------------------------------------------------- FMI 2.0
 
-fn init_logging() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        log::set_logger(&RECORDER).expect("no other logger in this test binary");
-        log::set_max_level(LevelFilter::Trace);
-    });
-}
 
-/// What the instance called `name` logged.
-fn lines(name: &str) -> Vec<(Level, String)> {
-    let all = LINES.lock().unwrap_or_else(|e| e.into_inner());
-    all.iter().filter(|(t, _, _)| t == name).map(|(_, l, m)| (*l, m.clone())).collect()
-}
 
 /// One FMI 2.0 Co-Simulation instance with `dir` as its resources, freed on drop.
 struct Fmu {

@@ -11,7 +11,9 @@
 //! inputs and parameters; h <= 0 and wrong communication points; parameters
 //! out of range; FMU state bytes that are random, truncated, empty, all 0xff,
 //! of another version, corrupted or inconsistent; freeing a NULL instance;
-//! freeing an FMU state twice; calls after fmi2Terminate and after an error.
+//! freeing an FMU state twice; calls after fmi2Terminate and after an error;
+//! `modes.file` naming garbage, an empty file, deep nesting, a number out of
+//! range, another version, a directory and /dev/zero.
 //! Each must give the status FMI prescribes and, for a refusal, a log line.
 
 use fmi::fmi2::CallbackFunctions;
@@ -603,6 +605,46 @@ fn instantiate_probes(p: &mut Vec<Probe>) {
             let _ = std::fs::remove_dir_all(&dir);
             check(c.is_null(), "a broken defaults file accepted")?;
             logged(name.to_str().unwrap(), &["fmi2Instantiate", needle])
+        }));
+    }
+    // modes.file naming hostile files: each refused by name, the instance going on with the parametric boom.
+    let deep = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
+    let other = br#"{"format": "tailboom-modes", "version": 2, "name": "x", "source": "", "length": 1,
+        "stations": [0, 1], "mass": {"total": 1, "distributed": null, "polar": null, "lumped": []},
+        "section": null, "normalisation": "generalised mass", "modes": []}"#;
+    let modes_files: [(&str, Option<Vec<u8>>, &str); 7] = [
+        ("garbage", Some(vec![0xff, 0xfe, 0x00, 0x80]), "UTF-8"),
+        ("empty", Some(Vec::new()), "(the JSON)"),
+        ("deep", Some(deep.into_bytes()), "recursion limit"),
+        (
+            "huge-number",
+            Some(br#"{"format": "tailboom-modes", "version": 1, "length": 1e999}"#.to_vec()),
+            "out of range",
+        ),
+        ("other-version", Some(other.to_vec()), "version = 2"),
+        ("directory", None, "not a regular file"),
+        ("dev-zero", None, "not a regular file"),
+    ];
+    for (case, bytes, needle) in modes_files {
+        p.push(probe(format!("modes-file/{case}"), move |ctx| {
+            let dir = std::env::temp_dir().join(format!("tailboom-modes-{case}-{}", std::process::id()));
+            std::fs::create_dir_all(&dir).unwrap();
+            let path = match (&bytes, case) {
+                (Some(b), _) => {
+                    std::fs::write(dir.join("m.json"), b).unwrap();
+                    dir.join("m.json")
+                }
+                (None, "dev-zero") => PathBuf::from("/dev/zero"),
+                (None, _) => dir.clone(),
+            };
+            let inst = ctx.instance(&format!("modes-{case}"))?;
+            let name = CString::new(path.to_str().unwrap()).unwrap();
+            let vr = inst.vr("modes.file");
+            let status = unsafe { (inst.api().fmi2SetString)(inst.c, &vr, 1, &name.as_ptr()) };
+            let _ = std::fs::remove_dir_all(&dir);
+            inst.refused("fmi2SetString", status, &["modes.file", needle])?;
+            inst.init()?;
+            inst.ok("fmi2DoStep", inst.step(0.0, 1e-3))
         }));
     }
     for (case, uri) in

@@ -11,8 +11,25 @@ use std::sync::Arc;
 /// relative name: a packed FMU carries its file there), then as a path.
 pub fn read(name: &str, resources: Option<&Path>) -> Result<Arc<Model>, String> {
     let path = locate(name, resources)?;
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {}: {e}", quoted(name), path.display()))?;
-    parse(name, &text)
+    parse(name, &read_text(name, &path)?)
+}
+
+/// More than any modal model file holds (30 modes at 10,000 stations is
+/// about 40 MB): no name makes the FMU read without end.
+const MAX_BYTES: u64 = 256 << 20;
+
+/// The text of the regular file at `path`: a directory, a device (say
+/// /dev/zero) or a FIFO is refused before it is opened.
+fn read_text(name: &str, path: &Path) -> Result<String, String> {
+    let at = || format!("{}: {}", quoted(name), path.display());
+    let meta = std::fs::metadata(path).map_err(|e| format!("{}: {e}", at()))?;
+    if !meta.is_file() {
+        return Err(format!("{}: not a regular file", at()));
+    }
+    if meta.len() > MAX_BYTES {
+        return Err(format!("{}: {} bytes, more than a modal model file holds ({MAX_BYTES})", at(), meta.len()));
+    }
+    std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", at()))
 }
 
 /// The model in `text`, the file `name`'s, checked field by field.

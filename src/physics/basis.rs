@@ -242,6 +242,24 @@ impl Basis {
         basis
     }
 
+    /// Whether every number the simulation reads of it is finite.
+    pub fn is_finite(&self) -> bool {
+        let component = |c: &Component| {
+            let scalars =
+                [c.per_total, c.per_tip, c.half_sine, c.area, c.moment_arm, c.tip, c.per_base[0], c.per_base[1]];
+            let arrays = c.per_strip.iter().chain(&c.at_strips).chain(&c.gauge_arm);
+            scalars.iter().chain(arrays).all(|x| x.is_finite())
+        };
+        let side = |s: &Side| {
+            let stations = s.gauges.iter().flat_map(|g| [g.per_total, g.per_tip, g.per_rotor, g.rigid[0], g.rigid[1]]);
+            s.rigid.iter().copied().chain(stations).all(f64::is_finite)
+        };
+        self.components.iter().flatten().all(component)
+            && self.sides.iter().all(side)
+            && self.modes.iter().all(|m| m.oscillator.omega.is_finite() && m.oscillator.zeta.is_finite())
+            && self.cross.iter().all(|c| c.value.is_finite())
+    }
+
     /// The index of `plane`'s side, if the family carries it.
     pub fn side_of(&self, plane: Plane) -> Option<usize> {
         self.sides.iter().position(|s| s.plane == plane)

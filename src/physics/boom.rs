@@ -168,6 +168,10 @@ impl Boom {
             geometry: &c.geometry,
         };
         let basis = Basis::new(&given.family, Source::Given(given.modes), &request)?;
+        // Numbers each in range can still overflow together (a generalised
+        // mass of 1e-308, a length of 1e300): refused, not run as NaN.
+        let why = "the file's numbers overflow the model together: check its generalised masses, length and masses";
+        ParamError::require("modes.file", f64::NAN, basis.is_finite(), why)?;
         let harmonics = if c.rotor.enabled { c.rotor.harmonics() } else { Vec::new() };
         Ok(Boom { section: given.section, config, families: vec![Arc::new(basis)], harmonics })
     }

@@ -25,3 +25,18 @@ impl Log for Recorder {
 }
 
 pub static RECORDER: Recorder = Recorder;
+
+/// Makes [`RECORDER`] the logger, once per test binary.
+pub fn init_logging() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        log::set_logger(&RECORDER).expect("no other logger in this test binary");
+        log::set_max_level(log::LevelFilter::Trace);
+    });
+}
+
+/// The messages logged so far by the instance called `name`.
+pub fn lines(name: &str) -> Vec<(Level, String)> {
+    let all = LINES.lock().unwrap_or_else(|e| e.into_inner());
+    all.iter().filter(|(t, _, _)| t == name).map(|(_, l, m)| (*l, m.clone())).collect()
+}
