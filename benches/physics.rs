@@ -141,19 +141,23 @@ fn coupled(c: &mut Criterion) {
     let mut group = c.benchmark_group("step coupled");
     for modes in [1, 4, 10] {
         group.bench_with_input(BenchmarkId::new("F_z, F_y, T_tip", 3 * modes), &modes, |b, &n| {
-            let mut s = Simulation::new(fin(n)).unwrap();
-            let mut k = 0.0;
-            b.iter(|| {
-                k += 1.0;
-                for p in Plane::ALL {
-                    s.plane_mut(p).set_point_loads(0.0, black_box(k));
-                }
-                s.step(H);
-                black_box(Plane::ALL.map(|p| s.plane(p).tip_deflection()))
-            })
+            tip_loads_in_every_plane(b, Simulation::new(fin(n)).unwrap())
         });
     }
     group.finish();
+}
+
+/// A step with a new tip load in every plane, and every plane's tip read.
+fn tip_loads_in_every_plane(b: &mut criterion::Bencher, mut s: Simulation) {
+    let mut k = 0.0;
+    b.iter(|| {
+        k += 1.0;
+        for p in Plane::ALL {
+            s.plane_mut(p).set_point_loads(0.0, black_box(k));
+        }
+        s.step(H);
+        black_box(Plane::ALL.map(|p| s.plane(p).tip_deflection()))
+    })
 }
 
 /// A modal model file of `modes` modes a plane at `intervals` intervals (the fin boom's).
@@ -181,16 +185,8 @@ fn model_file(c: &mut Criterion) {
     for modes in [1, 4, 10] {
         let model = Arc::new(Model::parse(&model_text(modes, 200)).unwrap());
         group.bench_with_input(BenchmarkId::new("F_z, F_y, T_tip", 3 * modes), &model, |b, model| {
-            let mut s = Simulation::new(BoomConfig { model: Some(model.clone()), ..BoomConfig::default() }).unwrap();
-            let mut k = 0.0;
-            b.iter(|| {
-                k += 1.0;
-                for p in Plane::ALL {
-                    s.plane_mut(p).set_point_loads(0.0, black_box(k));
-                }
-                s.step(H);
-                black_box(Plane::ALL.map(|p| s.plane(p).tip_deflection()))
-            })
+            let config = BoomConfig { model: Some(model.clone()), ..BoomConfig::default() };
+            tip_loads_in_every_plane(b, Simulation::new(config).unwrap())
         });
     }
     group.finish();

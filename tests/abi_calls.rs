@@ -23,8 +23,6 @@ const MODEL_EXCHANGE: c_int = 0;
 mod common;
 use common::log_lines::{init_logging, lines};
 
-
-
 /// Asserts that `name` logged an error line containing every one of `needles`.
 #[track_caller]
 fn assert_logged(name: &str, needles: &[&str]) {

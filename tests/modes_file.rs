@@ -44,8 +44,6 @@ fn resources(tag: &str) -> std::path::PathBuf {
 
 // ---------------------------------------------------------------- FMI 2.0
 
-
-
 /// One FMI 2.0 Co-Simulation instance with `dir` as its resources, freed on drop.
 struct Fmu {
     c: fmi2Component,

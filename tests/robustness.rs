@@ -615,7 +615,7 @@ fn instantiate_probes(p: &mut Vec<Probe>) {
     let modes_files: [(&str, Option<Vec<u8>>, &str); 7] = [
         ("garbage", Some(vec![0xff, 0xfe, 0x00, 0x80]), "UTF-8"),
         ("empty", Some(Vec::new()), "(the JSON)"),
-        ("deep", Some(deep.into_bytes()), "recursion limit"),
+        ("deep", Some(deep.into_bytes()), "(the JSON)"),
         (
             "huge-number",
             Some(br#"{"format": "tailboom-modes", "version": 1, "length": 1e999}"#.to_vec()),

@@ -80,6 +80,21 @@ impl Start {
     }
 }
 
+impl BoomConfig {
+    /// What a basis is asked to hold beyond its structure, `modes` kept in each plane.
+    fn request(&self, modes: [usize; 3]) -> Request<'_> {
+        Request {
+            modes,
+            zeta: self.zeta,
+            mode_zeta: &self.mode_zeta,
+            roots: self.roots,
+            load_shape: self.load_shape,
+            gauges: &self.gauges,
+            geometry: &self.geometry,
+        }
+    }
+}
+
 impl Default for BoomConfig {
     fn default() -> Self {
         BoomConfig {
@@ -123,15 +138,7 @@ impl Boom {
         let section = c.geometry.section()?;
         validate_structure(c, section.length)?;
         validate(c, section.length)?;
-        let request = Request {
-            modes: [c.modes, c.modes, c.torsion_modes],
-            zeta: c.zeta,
-            mode_zeta: &c.mode_zeta,
-            roots: c.roots,
-            load_shape: c.load_shape,
-            gauges: &c.gauges,
-            geometry: &c.geometry,
-        };
+        let request = c.request([c.modes, c.modes, c.torsion_modes]);
         let s = &c.structure;
         let mut families: Vec<Arc<Basis>> = Vec::new();
         for planes in s.families() {
@@ -158,16 +165,7 @@ impl Boom {
         let c = &config;
         validate(c, file.length)?;
         let given = Given::new(file);
-        let request = Request {
-            modes: [MAX_MODES; 3],
-            zeta: c.zeta,
-            mode_zeta: &c.mode_zeta,
-            roots: c.roots,
-            load_shape: c.load_shape,
-            gauges: &c.gauges,
-            geometry: &c.geometry,
-        };
-        let basis = Basis::new(&given.family, Source::Given(given.modes), &request)?;
+        let basis = Basis::new(&given.family, Source::Given(given.modes), &c.request([MAX_MODES; 3]))?;
         // Numbers each in range can still overflow together (a generalised
         // mass of 1e-308, a length of 1e300): refused, not run as NaN.
         let why = "the file's numbers overflow the model together: check its generalised masses, length and masses";

@@ -7,6 +7,7 @@ parametric FMU it was exported from."""
 import json
 import pathlib
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -190,3 +191,11 @@ def test_the_packed_fmu_validates_and_runs_as_the_parametric_one(fmu, packed):
         assert np.max(np.abs(got[name] - want[name])) <= 1e-7 * signal, name
     got3 = simulate_fmu(str(fmu3), **run)
     assert np.max(np.abs(got3["tip.w"] - want["tip.w"])) <= 1e-7 * np.max(np.abs(want["tip.w"]))
+
+
+def test_fmutool_checks_the_packed_fmu_clean(packed):
+    cli = pathlib.Path(sys.executable).with_name("fmutool")
+    for fmu in packed:
+        out = subprocess.run([str(cli), "-input", str(fmu), "-check"], capture_output=True, text=True)
+        assert out.returncode == 0, out.stdout + out.stderr
+        assert "ERROR" not in out.stdout, out.stdout
