@@ -147,9 +147,12 @@ pub fn run(args: &CampbellArgs) -> Result<()> {
     let f_order = |o: &Order, x: f64| o.multiple * if args.versus == Versus::Rotor { x } else { args.rotor_f };
 
     let boom = if spectra.base.structure.is_uniform_clamped() { "" } else { "real boom, " };
-    let setting = match args.versus {
-        Versus::Rotor => format!("{boom}{}, {}", args.beam.label()?, roots_name(roots)),
-        Versus::Gamma => format!("{boom}rotor {} Hz, {}", args.rotor_f, roots_name(roots)),
+    let setting = match (&spectra.base.model, args.versus) {
+        // a file's boom has no γ and no roots of its own
+        (Some(model), Versus::Rotor) => format!("modal model file {:?} ({})", model.file.name, model.file.source),
+        (Some(_), Versus::Gamma) => bail!("--versus gamma: a modal model file's boom has no γ"),
+        (None, Versus::Rotor) => format!("{boom}{}, {}", args.beam.label()?, roots_name(roots)),
+        (None, Versus::Gamma) => format!("{boom}rotor {} Hz, {}", args.rotor_f, roots_name(roots)),
     };
     println!("Campbell diagram, {setting}: crossings k·f_rotor = f_n (bisection)");
     let mut markers = Vec::new();

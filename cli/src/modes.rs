@@ -61,7 +61,9 @@ pub fn run(args: &ModesArgs) -> Result<()> {
     let config = configured(&args.beam, &args.params.resolve()?)?;
     let boom = Boom::new(BoomConfig { modes: MAX_MODES, torsion_modes: MAX_MODES, ..config.clone() })
         .map_err(|e| anyhow!("{e}"))?;
-    if config.structure.is_uniform_clamped() {
+    if config.model.is_some() {
+        // a file's boom: its own modes only, in the coupled table below
+    } else if config.structure.is_uniform_clamped() {
         bare_table(args)?;
     } else {
         real_table(args, &boom)?;
@@ -91,7 +93,7 @@ pub fn run(args: &ModesArgs) -> Result<()> {
     std::fs::create_dir_all(&args.out.out)?;
     let path = args.out.out.join("modes.png");
     let area = plot::canvas(&path, (1200, 800))?;
-    let lines: Vec<Line> = (1..=4)
+    let lines: Vec<Line> = (1..=4.min(boom.modes(Plane::Vertical).len()))
         .map(|n| {
             let mode = &boom.components(Plane::Vertical)[n - 1];
             let omega = boom.modes(Plane::Vertical)[n - 1].oscillator.omega;
@@ -101,7 +103,9 @@ pub fn run(args: &ModesArgs) -> Result<()> {
         })
         .collect();
     let panel = Panel {
-        title: if config.structure.is_uniform_clamped() {
+        title: if let Some(model) = &config.model {
+            format!("Vertical components of the modes of {:?} (normalised to m L)", model.file.name)
+        } else if config.structure.is_uniform_clamped() {
             format!("Cantilever mode shapes X1…X4 ({}; paper Fig. 12)", roots_name(roots))
         } else {
             "Mode shapes of the real boom (numerical, normalised like X_n)".into()

@@ -373,7 +373,11 @@ impl Instance {
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
         if let ([vr], [x]) = (vrs, values) {
             if let Some(input) = self.model.input(*vr).filter(|_| x.is_finite()) {
-                self.values[*vr as usize] = Some(Value::Real(*x));
+                // An input holds a Real from instantiation on: stored in place, no drop of what it held.
+                match &mut self.values[*vr as usize] {
+                    Some(Value::Real(held)) => *held = *x,
+                    slot => *slot = Some(Value::Real(*x)),
+                }
                 let change = set_load(&mut self.loads[input.plane as usize], input.load, *x);
                 self.hold_loads(input.plane, change);
                 return Ok(());
