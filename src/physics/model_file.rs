@@ -144,8 +144,13 @@ impl Model {
 
     /// The digest's first 8 bytes as hex, for log lines.
     pub fn short_digest(&self) -> String {
-        self.digest[..8].iter().map(|b| format!("{b:02x}")).collect()
+        short_hex(&self.digest)
     }
+}
+
+/// A digest's first 8 bytes as hex.
+pub fn short_hex(digest: &[u8; 32]) -> String {
+    digest[..8].iter().map(|b| format!("{b:02x}")).collect()
 }
 
 impl ModalModel {

@@ -8,6 +8,7 @@ use crate::fmi::modes_file;
 use crate::fmi::snapshot::Snapshot;
 use crate::fmi::variables::{Kind, Role, Value, MODES_FILE};
 use crate::physics::boom::{Boom, MAX_MODES};
+use crate::physics::model_file::short_hex;
 use crate::physics::structure::Plane;
 use std::ffi::CString;
 use std::sync::Arc;
@@ -123,10 +124,7 @@ impl Instance {
 /// `modes.file "a.json" (sha256 0123456789abcdef)`, or the parametric boom.
 fn describe(name: &str, digest: Option<&[u8; 32]>) -> String {
     match digest {
-        Some(d) => {
-            let short: String = d[..8].iter().map(|b| format!("{b:02x}")).collect();
-            format!("{} (sha256 {short})", modes_file::quoted(name))
-        }
+        Some(d) => format!("{} (sha256 {})", modes_file::quoted(name), short_hex(d)),
         None => "the parametric boom (no modes.file)".into(),
     }
 }
