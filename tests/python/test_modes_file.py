@@ -199,3 +199,18 @@ def test_fmutool_checks_the_packed_fmu_clean(packed):
         out = subprocess.run([str(cli), "-input", str(fmu), "-check"], capture_output=True, text=True)
         assert out.returncode == 0, out.stdout + out.stderr
         assert "ERROR" not in out.stdout, out.stdout
+
+
+def test_model_exchange_runs_the_packed_fmu_as_the_parametric_one(fmu, packed):
+    # A tip load and base motion on the same boom, once from its parameters and once from its file,
+    # integrated by CVode in Model Exchange (FMI 2.0 and 3.0): the same trajectory to the solver's tolerance.
+    start = {"F_tip_z": 100.0, "F_tip_y": 50.0, "T_tip": 20.0, "root.a_z": 3.0, "zeta": 0.02}
+    run = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10, stop_time=0.2,
+               output_interval=1e-3, output=["tip.w", "tip.v", "tip.phi", "root.M", "root.T"])
+    want = simulate_fmu(fmu, **{**run, "start_values": {**start, "gamma": -0.02914}})
+    for packed_fmu in packed:
+        got = simulate_fmu(str(packed_fmu), **{**run, "start_values": start})
+        for name in run["output"]:
+            signal = np.max(np.abs(want[name]))
+            assert signal > 0, name
+            assert np.max(np.abs(got[name] - want[name])) <= 1e-6 * signal, (packed_fmu.name, name)
