@@ -318,6 +318,12 @@ def _l_section(ptype, dims):
     return None
 
 
+def coupled_mass(model):
+    """Whether PARAM COUPMASS asks for coupled element mass matrices (> 0)."""
+    param = model.params.get("COUPMASS")
+    return param is not None and float(param.values[0]) > 0
+
+
 def element_section(e, model, units, wtmass, R, bdf_path, notes):
     """Per-length properties of one CBAR/CBEAM in SI, in the boom frame."""
     p = e.pid_ref
@@ -371,9 +377,15 @@ def element_section(e, model, units, wtmass, R, bdf_path, notes):
     if abs(Iyz) > 1e-6 * max(Iy, Iz, 1e-300):
         notes.append(f"{e.type} {e.eid}: product of inertia in the boom frame ({Iyz:.4g}) is dropped")
     Lm, Fm = units.L, units.F
+    # The polar inertia the FE's own mass matrix holds, so that force summation uses the modes' mass:
+    # a CBAR's lumped mass has none (PARAM COUPMASS adds it); a CBEAM's lumped mass has it.
+    polar = rho * (I1 + I2) * wtmass * units.M * Lm if e.type == "CBEAM" or coupled_mass(model) else 0.0
+    if polar == 0.0 and rho * (I1 + I2) > 0.0:
+        notes.append(f"{e.type} {e.eid}: no polar inertia, as in Nastran's lumped CBAR mass (PARAM COUPMASS "
+                     "would add it)")
     out = {
         "m": (rho * A + float(nsm or 0.0)) * wtmass * units.M / Lm,
-        "polar": rho * (I1 + I2) * wtmass * units.M * Lm,
+        "polar": polar,
         "EI_z": E * Iz * Fm * Lm * Lm,
         "EI_y": E * Iy * Fm * Lm * Lm,
         "has_section": E > 0,
@@ -772,7 +784,8 @@ def summary(doc, info, args):
     if off and "computed" not in info["gm_source"]:
         say("note: 'file mass/FE' is phi^T M phi with the file's own mass over the FE's generalised mass; modes "
             + ",".join(str(q["mode"]) for q in off) + " differ by more than 1%: the FE's mass matrix is not the "
-            "section's physical mass there (Nastran's lumped CBAR mass, for one, has no polar inertia)")
+            "file's there (the file holds mass per length at the stations, linear between them, so a property "
+            "that jumps from one element to the next is spread over the two segments beside its station)")
     for q, why in info["dropped"]:
         say(f"dropped: Nastran mode {q['mode']} at {q['f']:.7g} Hz ({why})")
     f06 = info["f06"]

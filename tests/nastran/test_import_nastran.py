@@ -185,7 +185,8 @@ def test_section_from_the_beam_properties(base):
 
 def test_computed_mass_fallback_matches_lama(tmp_path, lama):
     """Without LAMA the generalised masses can come from the file's own mass; for this model it is Nastran's
-    lumped mass exactly in bending (the torsion mode differs: Nastran's CBAR lumped mass has no polar inertia)."""
+    lumped mass exactly in bending, and in torsion to the 1.4 % that the per-station polar inertia spreads the one
+    CBEAM's over the two segments beside its inner station (the nine CBARs' lumped mass has none)."""
     op2 = imp.read_op2_file(OP2)
     op2.eigenvalues.clear()
     args = imp.parse_args(["--bdf", BDF, "--op2", OP2, "--units", "in-lbf-s", "--allow-computed-mass",
@@ -198,7 +199,7 @@ def test_computed_mass_fallback_matches_lama(tmp_path, lama):
         imp.read_op2_file = real
     for q in info["rows"]:
         rel = abs(q["gm"] / (lama[q["mode"]][1] * GM_IN) - 1)
-        assert rel < (1.0 if q["mode"] == 5 else 1e-6), (q["mode"], rel)
+        assert rel < (0.02 if q["mode"] == 5 else 1e-6), (q["mode"], rel)
         assert abs(q["f"] / lama[q["mode"]][0] - 1) < 1e-6
 
 
@@ -435,3 +436,13 @@ def test_the_wrapper_uses_the_venv(tmp_path):
                         "in-lbf-s", "--name", "rod", "--out", str(out)], capture_output=True, text=True, env=env)
     assert p.returncode == 0, p.stderr
     assert load(out)["name"] == "rod"
+
+
+def test_polar_inertia_is_the_fe_mass_matrix_s(base):
+    """A CBAR's lumped mass has no polar inertia and a CBEAM's has ρ(I1 + I2): the file's polar is 0 at every
+    station between CBARs, and the CBEAM's at the tip (the mean of the two beside station 10)."""
+    doc, _ = base
+    polar = doc["mass"]["polar"]
+    rho_j = 7.4851e-4 * math.pi / 2 * 175.126835 * INCH**4 / INCH**3  # the MAT1's 7.4851e-4 lbf s²/in⁴ × π r⁴/2, r = 1 in
+    assert polar[:9] == [0.0] * 9
+    assert polar[9] == pytest.approx(rho_j / 2, rel=1e-6) and polar[10] == pytest.approx(rho_j, rel=1e-6)
