@@ -288,3 +288,39 @@ mod fuzz {
         }
     }
 }
+
+#[test]
+fn a_file_of_one_planes_modes_leaves_the_others_rigid() {
+    // Only the vertical modes: the lateral plane and the twist have no modes, so under a
+    // static load they do not deflect, and force summation still gives their root loads.
+    let mut file = default_file();
+    let vertical: Vec<serde_json::Value> = file["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["v"].as_array().unwrap().iter().all(|x| x.as_f64() == Some(0.0)))
+        .filter(|m| m["phi"].as_array().unwrap().iter().all(|x| x.as_f64() == Some(0.0)))
+        .cloned()
+        .collect();
+    assert_eq!(vertical.len(), 4);
+    file["modes"] = vertical.into();
+    let model = Arc::new(Model::parse(&file.to_string()).unwrap());
+    let config = BoomConfig { model: Some(model), start: tailboom::boom::Start::Static, ..BoomConfig::default() };
+    let mut sim = Simulation::new(config).unwrap();
+    assert_eq!(sim.boom().frequencies(Plane::Lateral).len(), 0);
+    assert!(sim.boom().side(Plane::Lateral).spectrum.iter().all(|f| f.is_nan()));
+    for plane in Plane::ALL {
+        sim.plane_mut(plane).set_point_loads(0.0, 100.0);
+    }
+    sim.apply_start().unwrap();
+    sim.step(1e-3);
+    let l = 4.0;
+    for plane in [Plane::Lateral, Plane::Torsion] {
+        let v = sim.plane(plane);
+        assert_eq!(v.tip_deflection(), 0.0, "{plane:?}");
+        let r = v.root_loads();
+        assert!((r.shear - 100.0).abs() < 1e-9, "{plane:?}: root shear {}", r.shear);
+    }
+    assert!((sim.plane(Plane::Lateral).root_loads().moment - 100.0 * l).abs() < 1e-9);
+    assert!(sim.plane(Plane::Vertical).tip_deflection() > 0.0);
+}
