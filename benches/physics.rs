@@ -168,7 +168,7 @@ fn model_text(modes: usize, intervals: usize) -> String {
 
 /// A modal model file: the cost of reading one (parse and check, then the
 /// boom's basis from it) against its stations, and of a step of its boom
-/// against its modes.
+/// against its modes (and, to show it does not depend on them, its stations).
 fn model_file(c: &mut Criterion) {
     let mut group = c.benchmark_group("modes file");
     for intervals in [50, 200, 800] {
@@ -182,9 +182,11 @@ fn model_file(c: &mut Criterion) {
     }
     group.finish();
     let mut group = c.benchmark_group("step modes file");
-    for modes in [1, 4, 10] {
-        let model = Arc::new(Model::parse(&model_text(modes, 200)).unwrap());
-        group.bench_with_input(BenchmarkId::new("F_z, F_y, T_tip", 3 * modes), &model, |b, model| {
+    let cases = [(1, 200), (4, 200), (10, 200), (10, 50), (10, 800)];
+    for (modes, intervals) in cases {
+        let model = Arc::new(Model::parse(&model_text(modes, intervals)).unwrap());
+        let id = BenchmarkId::new(format!("F_z, F_y, T_tip, {} stations", intervals + 1), 3 * modes);
+        group.bench_with_input(id, &model, |b, model| {
             let config = BoomConfig { model: Some(model.clone()), ..BoomConfig::default() };
             tip_loads_in_every_plane(b, Simulation::new(config).unwrap())
         });
