@@ -45,13 +45,25 @@ fn loads(t: f64) -> [Loads; 3] {
     [plane(1.0), plane(0.7), Loads { total: 0.0, ..plane(0.2) }]
 }
 
-/// Every output of every plane after each of `steps` steps of 1 ms.
+/// Every output of every plane after each of `steps` steps of 1 ms, the
+/// loads held first-order (ramped to their next sample).
 fn history(config: BoomConfig, steps: usize) -> Vec<Vec<f64>> {
     let mut sim = Simulation::new(config).unwrap();
     let mut rows = Vec::new();
     for k in 0..steps {
+        // First-order hold: each load ramps to its next sample over the step.
+        let (now, next) = (loads(k as f64 * 1e-3), loads((k + 1) as f64 * 1e-3));
         for plane in Plane::ALL {
-            sim.plane_mut(plane).set_loads(&loads(k as f64 * 1e-3)[plane as usize]);
+            let (a, b) = (&now[plane as usize], &next[plane as usize]);
+            let per_second = |x: f64, y: f64| (y - x) / 1e-3;
+            let rates = Loads {
+                total: per_second(a.total, b.total),
+                strips: std::array::from_fn(|i| per_second(a.strips[i], b.strips[i])),
+                tip: per_second(a.tip, b.tip),
+                root_motion: [0, 1].map(|i| per_second(a.root_motion[i], b.root_motion[i])),
+            };
+            sim.plane_mut(plane).set_loads(a);
+            sim.plane_mut(plane).set_load_rates(&rates);
         }
         sim.step(1e-3);
         let mut row = Vec::new();
