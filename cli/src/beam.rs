@@ -122,9 +122,8 @@ pub fn configured(beam: &BeamArgs, params: &Params) -> Result<BoomConfig> {
         apply(&mut config, value).map_err(|e| anyhow!("{e}"))?;
     }
     if let Some(model) = config.model.as_ref().filter(|_| !params.iter().any(|(n, _)| n.starts_with("gauge["))) {
-        // As a packed FMU of the file has them: the default boom's gauges, as fractions of L.
-        let length = BoomConfig::default().geometry.length;
-        config.gauges = config.gauges.map(|x| x / length * model.file.length);
+        // where a packed FMU of the file has them
+        config.gauges = BoomConfig::default_gauges(model.file.length);
     }
     if !config.structure.is_uniform_clamped() && config.roots == Roots::Paper {
         // The rounded roots belong to the bare uniform boom; the real one has numerical modes.

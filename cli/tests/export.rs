@@ -5,21 +5,8 @@
 //! its frequencies against the physics core's.
 
 mod common;
-use common::{dir, tailboom};
+use common::{dir, tailboom, FIN};
 use serde_json::Value;
-
-const FIN: [&str; 10] = [
-    "--set",
-    "mass[1].m=15",
-    "--set",
-    "mass[1].x=4",
-    "--set",
-    "mass[1].z=0.6",
-    "--set",
-    "mass[1].y=0.2",
-    "--set",
-    "mass[1].Jx=0.5",
-];
 
 fn array(v: &Value) -> Vec<f64> {
     v.as_array().expect("an array").iter().map(|x| x.as_f64().expect("a number")).collect()
@@ -28,7 +15,7 @@ fn array(v: &Value) -> Vec<f64> {
 /// ∫ f dx by Simpson's rule over equal intervals (an even number of them).
 fn simpson(x: &[f64], f: &[f64]) -> f64 {
     let h = x[1] - x[0];
-    assert!(x.windows(2).all(|w| ((w[1] - w[0]) / h - 1.0).abs() < 1e-9) && (x.len() - 1) % 2 == 0);
+    assert!(x.windows(2).all(|w| ((w[1] - w[0]) / h - 1.0).abs() < 1e-9) && (x.len() - 1).is_multiple_of(2));
     let inner: f64 = (1..x.len() - 1).map(|k| if k % 2 == 1 { 4.0 * f[k] } else { 2.0 * f[k] }).sum();
     h / 3.0 * (f[0] + inner + f[x.len() - 1])
 }

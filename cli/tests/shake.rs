@@ -6,27 +6,12 @@
 //! values on exactly those modes, and the model's shapes bit for bit.
 
 mod common;
-use common::{dir, refused, s, tailboom};
+use common::{dir, refused, s, tailboom, FIN};
 use std::path::{Path, PathBuf};
 use tailboom::physics::model_file::{interpolate, FileMode, ModalModel, Model};
 
-/// A tapered boom with an offset tip mass: its modes couple all three planes.
-const BOOM: [&str; 14] = [
-    "--set",
-    "taper=true",
-    "--set",
-    "nModes=4",
-    "--set",
-    "nModesTorsion=2",
-    "--set",
-    "mass[1].m=15",
-    "--set",
-    "mass[1].z=0.6",
-    "--set",
-    "mass[1].y=0.2",
-    "--set",
-    "mass[1].Jx=0.5",
-];
+/// A tapered boom with an offset tip mass (common's FIN): its modes couple all three planes.
+const BOOM: [&str; 6] = ["--set", "taper=true", "--set", "nModes=4", "--set", "nModesTorsion=2"];
 
 /// The measured values: (component, x [m]).
 const DOFS: [(&str, f64); 12] = [
@@ -67,6 +52,7 @@ fn export(out: &Path) -> (PathBuf, ModalModel) {
     let path = out.join("m.json");
     let mut args = vec!["modes"];
     args.extend(BOOM);
+    args.extend(FIN);
     args.extend(["--out", s(out), "--export", s(&path)]);
     tailboom(&args);
     let m = model(&path);

@@ -80,10 +80,8 @@ impl Defaults {
     /// GUID. The file is checked as an instance checks it.
     pub fn of_modes_file(name: &str, file_name: &str, text: &str) -> Result<Defaults, String> {
         let model = modes_file::parse(file_name, text)?;
-        // The gauges start where the default boom's are, as fractions of the file's L.
-        let base = BoomConfig::default();
-        let gauges = base.gauges.map(|x| x / base.geometry.length * model.file.length);
-        let config = BoomConfig { model: Some(model.clone()), gauges, ..base };
+        let gauges = BoomConfig::default_gauges(model.file.length);
+        let config = BoomConfig { model: Some(model.clone()), gauges, ..BoomConfig::default() };
         Boom::new(config).map_err(|e| format!("{}: {e}", modes_file::quoted(file_name)))?;
         let f = &model.file;
         let mut start = BTreeMap::from([(MODES_FILE.to_string(), serde_json::Value::String(file_name.into()))]);

@@ -81,6 +81,13 @@ impl Start {
 }
 
 impl BoomConfig {
+    /// The default boom's gauge stations as the same fractions of a boom of
+    /// `length` (where a modal model file's gauges start) [m].
+    pub fn default_gauges(length: f64) -> [f64; GAUGES] {
+        let base = BoomConfig::default();
+        base.gauges.map(|x| x / base.geometry.length * length)
+    }
+
     /// What a basis is asked to hold beyond its structure, `modes` kept in each plane.
     fn request(&self, modes: [usize; 3]) -> Request<'_> {
         Request {

@@ -314,6 +314,12 @@ pub fn interpolate(xs: &[f64], values: &[f64], slopes: Option<&[f64]>, x: f64) -
 /// The k-th derivative (k = 0, 1, 2) at x of [`interpolate`]'s function.
 pub fn derivative(xs: &[f64], values: &[f64], slopes: Option<&[f64]>, x: f64, k: usize) -> f64 {
     let i = segment(xs, x);
+    on_segment(xs, values, slopes, i, x, k)
+}
+
+/// [`derivative`] on segment `i`, known to hold x.
+#[inline]
+pub fn on_segment(xs: &[f64], values: &[f64], slopes: Option<&[f64]>, i: usize, x: f64, k: usize) -> f64 {
     let h = xs[i + 1] - xs[i];
     let t = (x - xs[i]) / h;
     match slopes {

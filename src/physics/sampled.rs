@@ -3,7 +3,7 @@
 //! has (cubic, from the values and slopes) or a rod element (linear, from
 //! the values alone).
 
-use crate::physics::model_file::{derivative, hermite, segment};
+use crate::physics::model_file::{derivative, on_segment, segment};
 use crate::physics::structure::Density;
 use gauss_quad::GaussLegendre;
 use std::sync::Arc;
@@ -75,18 +75,7 @@ impl SampledMode {
             if hi <= lo {
                 continue;
             }
-            let h = xs[i + 1] - xs[i];
-            sum += self.grid.rule.integrate(lo, hi, |x| {
-                let t = (x - xs[i]) / h;
-                let phi = match d {
-                    Some(d) => {
-                        let [h00, h10, h01, h11] = hermite(t, 0);
-                        h00 * v[i] + h10 * h * d[i] + h01 * v[i + 1] + h11 * h * d[i + 1]
-                    }
-                    None => v[i] + t * (v[i + 1] - v[i]),
-                };
-                f(x, i, phi)
-            });
+            sum += self.grid.rule.integrate(lo, hi, |x| f(x, i, on_segment(xs, v, d, i, x, 0)));
         }
         sum
     }

@@ -49,3 +49,18 @@ pub fn read(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
 pub fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
+
+/// A 15 kg fin at the tip, its centre of gravity 0.6 m above the axis and
+/// 0.2 m aside, Jx = 0.5 kg·m²: `--set` arguments coupling all three planes.
+pub const FIN: [&str; 10] = [
+    "--set",
+    "mass[1].m=15",
+    "--set",
+    "mass[1].x=4",
+    "--set",
+    "mass[1].z=0.6",
+    "--set",
+    "mass[1].y=0.2",
+    "--set",
+    "mass[1].Jx=0.5",
+];
