@@ -1,5 +1,5 @@
 """Are two builds of TailBoom.fmu the same to the bit? Runs each through fmpy
-on six configurations × 400 steps and compares every output, calculated
+on seven configurations × 400 steps and compares every output, calculated
 parameter and Model Exchange state, as IEEE bit patterns.
 
     .venv/bin/python scripts/bitcheck.py OLD.fmu NEW.fmu
@@ -7,7 +7,9 @@ parameter and Model Exchange state, as IEEE bit patterns.
 The configurations: the default boom under a varying F_z; variant 3 with the
 built-in rotor load; the real boom (taper, masses, flexible root) under
 strip loads and root motion; three axes with 10 modes of each family under
-lateral and torsion loads; input derivatives (first-order hold); and a CFD or
+lateral and torsion loads; both rotors' loads on a boom whose offset mass
+couples its three planes, started periodic; input derivatives (first-order
+hold); and a CFD or
 rotor master's step, the 20 strip loads q_z[1..20] all new every step, set
 in one call, with 10 modes. Prints
 the number of values compared and the number that differ (and the first
@@ -33,6 +35,10 @@ CONFIGS = {
                              lambda k: {"F_y": 300.0 * math.sin(0.04 * k), "F_tip_y": 2000.0, "T_tip": -2400.0,
                                         "t_x[5]": 10.0 * math.cos(0.02 * k), "root.alpha_x": 0.2}, False),
     "input derivatives": ({"zeta": 0.02}, lambda k: {"F_z": 10.0 * k, "F_tip_y": 5.0 * k}, True),
+    "both rotors, coupled, periodic start": ({"rotor.enabled": True, "tailRotor.enabled": True, "mass[1].m": 25.0,
+                                              "mass[1].y": 0.3, "mass[1].z": 0.4, "mass[1].Jx": 2.0, "zeta": 0.02,
+                                              "nModes": 6, "nModesTorsion": 4, "initialState": 3},
+                                             lambda k: {"F_z": 200.0 * math.cos(0.02 * k)}, False),
     "20 strips every step": ({"nModes": 10, "zeta": 0.01},
                              lambda k: {f"q_z[{i}]": 30.0 * math.sin(0.03 * k + 0.4 * i) + 2.0 * i for i in range(1, 21)},
                              False),

@@ -8,9 +8,11 @@
 use std::f64::consts::TAU;
 use std::fmt::Write;
 use std::sync::Arc;
+use tailboom::loads::periodic::{PeriodicLoad, Spread};
 use tailboom::loads::table::Table;
+use tailboom::physics::basis::Component;
 use tailboom::physics::boom::Start;
-use tailboom::physics::family::{DriveShape, Family, RotorDrive};
+use tailboom::physics::family::Family;
 use tailboom::physics::model_file::{ModalModel, Model};
 use tailboom::{BoomConfig, Loads, Plane, PointMass, RotorLoad, Simulation, STRIPS};
 
@@ -50,25 +52,19 @@ fn eq2_as_a_file_runs_as_eq2s_own_harmonics() {
         let basis = sim.boom().families[0].clone();
         let per_newton = 1.0 / (basis.mass_per_length * basis.length);
         let harmonics = rotor.harmonics();
-        let amplitudes = basis.components[0]
-            .iter()
-            .map(|c| {
-                harmonics
-                    .iter()
-                    .map(|h| rotor.force_scale() * per_newton * c.shape.integral(0.0, 1.0) * h.amplitude)
-                    .collect()
-            })
-            .collect();
-        let drive = RotorDrive {
-            phase: rotor.phase,
-            rate: rotor.blade_rate(),
-            scale: rotor.force_scale(),
-            // its resultant at mid-boom, as the uniform load's
-            shape: DriveShape::HalfSine,
-            harmonics,
-            amplitudes,
-        };
-        let mut reference = Family::new(basis, vec![drive], 0.0);
+        let per_mode = |c: &Component| rotor.force_scale() * per_newton * c.shape.integral(0.0, 1.0);
+        let series = (rotor.force_scale(), harmonics.as_slice());
+        // its resultant at mid-boom, as the uniform load's
+        let load = PeriodicLoad::cosine(
+            "eq. (2)",
+            (rotor.phase, rotor.blade_rate()),
+            series,
+            (&basis, 0),
+            per_mode,
+            Spread::HalfSine,
+        )
+        .unwrap();
+        let mut reference = Family::new(basis.clone(), vec![Arc::new(load)], 0.0);
         let (h, mut rows) = (2.5e-4, Vec::new());
         for k in 1..=4000 {
             sim.step(h);

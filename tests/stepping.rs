@@ -1,6 +1,6 @@
 //! Exact modal stepping against closed-form responses (Duhamel integrals).
 
-use tailboom::load::Harmonic;
+use tailboom::loads::periodic::Harmonic;
 use tailboom::{BoomConfig, Loads, Plane, Roots, Simulation};
 
 fn config(zeta: f64) -> BoomConfig {
@@ -127,11 +127,11 @@ fn rotor_tip_closed_form(sim: &Simulation, t: f64) -> f64 {
     boom.modes(Plane::Vertical)
         .iter()
         .zip(boom.components(Plane::Vertical))
-        .zip(&boom.drives(0)[0].amplitudes)
+        .zip(&boom.periodic_loads(0)[0].modal)
         .map(|((m, c), rotor)| {
             let w = m.oscillator.omega;
             let per_harmonic: f64 =
-                boom.harmonics.iter().zip(rotor).map(|(h, &f)| harmonic_from_rest(w, h, f, t)).sum();
+                boom.harmonics.iter().zip(rotor).map(|(h, f)| harmonic_from_rest(w, h, f.re, t)).sum();
             c.tip * per_harmonic
         })
         .sum()

@@ -1,5 +1,7 @@
-//! The main rotor's wake acting on the boom, in pure safe Rust (no FMI):
-//! one file per aerodynamic element, its closed forms beside it.
+//! The boom's loads, beside its structure, in pure safe Rust (no FMI): one
+//! file per aerodynamic element, its closed forms beside it.
+//!
+//! The main rotor's wake acting on the boom:
 //! - `rotor`: the blade-element rotor (thrust, torque, hub moments, trim);
 //! - `inflow`: uniform momentum inflow (Glauert) with a linear fore-aft skew;
 //! - `pitt_peters`: the three-state dynamic inflow, advanced in time;
@@ -18,21 +20,28 @@
 //! - `table`: the file, parsed and checked;
 //! - `fourier`: its harmonics per station and axis, with the fit's residual;
 //! - `distribution`: a load linear between stations, on the modes and summed;
-//! - `drive`: eq. (2) and the tail rotor on a family, spread like the held inputs;
-//! - `file`: the load file as the boom's configuration holds it, made loads on its families;
-//! - `periodic`: a periodic load on a family, harmonic by harmonic, a table made one.
+//! - `file`: the load file as the boom's configuration holds it, made periodic loads on its families.
+//!
+//! One periodic load, whatever made it, and its three producers:
+//! - `periodic`: harmonics of an angle, per mode and per side (where each side's resultant acts);
+//! - `turning`: a periodic load on a family in motion, each harmonic integrated exactly;
+//! - `main_rotor`: eq. (2), its harmonics in closed form, on the vertical plane;
+//! - `tail_rotor`: the tail rotor's thrust and torque at the tip;
+//! - `file`: a load file's, above.
 
 pub mod distribution;
-pub mod drive;
 pub mod file;
 pub mod fourier;
 pub mod helix;
 pub mod inflow;
+pub mod main_rotor;
 pub mod periodic;
 pub mod pitt_peters;
 pub mod rotor;
 pub mod strip;
 pub mod table;
+pub mod tail_rotor;
+pub mod turning;
 pub mod vortex_cylinder;
 pub mod vortex_segment;
 pub mod wake;
@@ -53,4 +62,17 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<(), ParamError> {
 /// `Ok(())` if `value` is finite and > 0, else an error naming it.
 pub(crate) fn positive(name: &'static str, value: f64) -> Result<(), ParamError> {
     ParamError::require(name, value, value > 0.0 && value.is_finite(), "must be finite and > 0")
+}
+
+/// A rotor's parameters: every value finite, the frequency ≥ 0, 1…16 blades.
+pub(crate) fn check_rotor(
+    finite: &[(&'static str, f64)],
+    (f_name, f): (&'static str, f64),
+    (n_name, n): (&'static str, u32),
+) -> Result<(), ParamError> {
+    for &(name, v) in finite {
+        ParamError::require(name, v, v.is_finite(), "must be finite")?;
+    }
+    ParamError::require(f_name, f, f >= 0.0, "must be >= 0")?;
+    ParamError::require(n_name, n.into(), (1..=16).contains(&n), "must be 1…16 blades")
 }

@@ -4,12 +4,14 @@
 
 use crate::error::ParamError;
 use crate::loads::file::{BoomLoads, LoadsConfig};
+use crate::loads::main_rotor::RotorLoad;
+use crate::loads::periodic::Harmonic;
 use crate::loads::periodic::PeriodicLoad;
+use crate::loads::tail_rotor::TailRotor;
 pub use crate::physics::basis::MAX_MODES;
 use crate::physics::basis::{Basis, Component, Mode, Request, Side, Source};
-use crate::physics::family::{DriveShape, RotorDrive};
 use crate::physics::given::Given;
-use crate::physics::load::{Harmonic, LoadShape, RotorLoad, TailRotor};
+use crate::physics::load::LoadShape;
 use crate::physics::model_file::{ModalModel, Model};
 use crate::physics::modes::Roots;
 use crate::physics::section::{BoomGeometry, Section};
@@ -193,8 +195,21 @@ impl Boom {
     }
 
     /// The load file's periodic load on family `family`, if it loads any of its planes.
-    pub fn periodic(&self, family: usize) -> Option<Arc<PeriodicLoad>> {
+    pub fn load_file(&self, family: usize) -> Option<Arc<PeriodicLoad>> {
         self.loads.as_ref().and_then(|l| l.families.get(family).cloned().flatten())
+    }
+
+    /// The periodic loads on family `family`, side by side: the main
+    /// rotor's on the vertical plane, the tail rotor's thrust on the lateral
+    /// one and its torque on torsion (where each is on), then the load file's.
+    pub fn periodic_loads(&self, family: usize) -> Vec<Arc<PeriodicLoad>> {
+        let (basis, c) = (&self.families[family], &self.config);
+        let on_side = |(side, s): (usize, &Side)| match s.plane {
+            Plane::Vertical => c.rotor.on_family(&self.harmonics, basis, side),
+            Plane::Lateral | Plane::Torsion => c.tail_rotor.on_family(basis, side),
+        };
+        let rotors = basis.sides.iter().enumerate().filter_map(on_side).map(Arc::new);
+        rotors.chain(self.load_file(family)).collect()
     }
 
     /// The family carrying `plane`, and the side of it that is `plane`.
@@ -239,51 +254,6 @@ impl Boom {
     /// The boom's mass with its concentrated masses [kg].
     pub fn total_mass(&self) -> f64 {
         self.side(Plane::Vertical).rigid[0]
-    }
-
-    /// The built-in loads on family `family`, one per side: the main
-    /// rotor's on the vertical plane, the tail rotor's thrust on the lateral
-    /// one and its torque on torsion (no harmonics where a rotor is off).
-    pub fn drives(&self, family: usize) -> Vec<RotorDrive> {
-        let basis = &self.families[family];
-        basis.sides.iter().enumerate().map(|(side, s)| self.drive(basis, side, s.plane)).collect()
-    }
-
-    fn drive(&self, basis: &Basis, side: usize, plane: Plane) -> RotorDrive {
-        let (rotor, tail) = (&self.config.rotor, &self.config.tail_rotor);
-        let amplitudes = |harmonics: &[Harmonic], per_mode: &dyn Fn(&Component) -> f64| {
-            basis.components[side]
-                .iter()
-                .map(|c| harmonics.iter().map(|h| per_mode(c) * h.amplitude).collect())
-                .collect()
-        };
-        match plane {
-            Plane::Vertical => {
-                let per_newton = 1.0 / (basis.mass_per_length * basis.length);
-                let scale = |c: &Component| rotor.force_scale() * per_newton * c.half_sine;
-                RotorDrive {
-                    phase: rotor.phase,
-                    rate: rotor.blade_rate(),
-                    scale: rotor.force_scale(),
-                    shape: DriveShape::HalfSine,
-                    amplitudes: amplitudes(&self.harmonics, &scale),
-                    harmonics: self.harmonics.clone(),
-                }
-            }
-            Plane::Lateral | Plane::Torsion => {
-                // (0, 0, h) × (0, T, 0) = −h T about +x
-                let scale = if plane == Plane::Lateral { tail.thrust } else { -tail.height * tail.thrust };
-                let harmonics = tail.harmonics();
-                RotorDrive {
-                    phase: tail.phase,
-                    rate: tail.blade_rate(),
-                    scale,
-                    shape: DriveShape::Tip,
-                    amplitudes: amplitudes(&harmonics, &|c: &Component| scale * c.per_tip),
-                    harmonics,
-                }
-            }
-        }
     }
 
     /// Blade-passage angle θ(t) = φ + NΩt of the rotor load.

@@ -6,14 +6,12 @@
 //! no load on it is idle, and its step costs nothing.
 
 use crate::error::ParamError;
-use crate::loads::drive::{applied, Drive};
-pub use crate::loads::drive::{DriveShape, RotorDrive};
-use crate::loads::periodic::{PeriodicLoad, Turning};
+use crate::loads::periodic::{PeriodicLoad, SideLoad};
+use crate::loads::turning::Turning;
 use crate::physics::basis::{Basis, Component, MAX_MODES};
 use crate::physics::load::{Loads, STRIPS};
 use crate::physics::oscillator::StepCoefficients;
 use crate::physics::structure::GAUGES;
-use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 use std::cell::{Cell, Ref, RefCell};
 use std::sync::Arc;
@@ -35,30 +33,26 @@ pub struct FamilyState {
 struct StepCache {
     h: f64,
     modes: Vec<ModeStep>,
-    /// Per drive, the (x, ẋ) response to each of its harmonics m ≥ 1, per mode, amplitude included.
-    rotor: Vec<Vec<[Complex64; 2]>>,
 }
 
 /// A copy with the same room (a derived clone would keep only what is filled).
 impl Clone for StepCache {
     fn clone(&self) -> Self {
-        StepCache { h: self.h, modes: with_room(&self.modes), rotor: self.rotor.iter().map(with_room).collect() }
+        StepCache { h: self.h, modes: with_room(&self.modes) }
     }
 }
 
 /// A copy of `v` with as much room as it has.
-fn with_room<T: Clone>(v: &Vec<T>) -> Vec<T> {
+pub(crate) fn with_room<T: Clone>(v: &Vec<T>) -> Vec<T> {
     let mut copy = Vec::with_capacity(v.capacity());
     copy.extend_from_slice(v);
     copy
 }
 
 impl StepCache {
-    /// Room for the coefficients of `modes` modes under `drives`, of no step size yet.
-    fn empty(modes: usize, drives: &[Drive]) -> StepCache {
-        let harmonics = |d: &Drive| modes * d.rotor.harmonics.len().saturating_sub(1);
-        let rotor = drives.iter().map(|d| Vec::with_capacity(harmonics(d))).collect();
-        StepCache { h: f64::NAN, modes: Vec::with_capacity(modes), rotor }
+    /// Room for the coefficients of `modes` modes, of no step size yet.
+    fn empty(modes: usize) -> StepCache {
+        StepCache { h: f64::NAN, modes: Vec::with_capacity(modes) }
     }
 }
 
@@ -106,14 +100,12 @@ pub struct Family {
     /// Modal forces of the external loads now, and their rates.
     force: ModalLoad,
     force_rate: ModalLoad,
-    /// Each side's built-in load, one per side (without harmonics where none acts).
-    drives: Vec<Drive>,
-    /// Constant (m = 0) part of the built-in loads' modal force, per mode.
-    rotor_mean: Vec<f64>,
-    /// Whether any drive has harmonics (its phasors turn with time).
+    /// The periodic loads on it (eq. (2), the tail rotor, a load file), each turning.
+    periodic: Vec<Turning>,
+    /// Their mean (h = 0) modal force, per mode: held as the external loads' is.
+    mean: Vec<f64>,
+    /// Whether any periodic load acts (its phasors turn with time).
     turning: bool,
-    /// A periodic load of its own besides the drives (a load file's), turning.
-    periodic: Option<Box<Turning>>,
     /// (2ζω, ω²) of each mode: the equation of motion's terms, q̈ = f − 2ζω q̇ − ω² q.
     terms: Vec<[f64; 2]>,
     /// Whether any load rate is non-zero (first-order hold active).
@@ -142,13 +134,12 @@ struct Now {
     sides: [SideNow; 3],
 }
 
-/// The applied resultant (force, root moment), the built-in load's
-/// resultant, the tip acceleration and the root loads of one side, now.
+/// The applied resultant (force, root moment), the periodic loads' part
+/// of it, the tip acceleration and the root loads of one side, now.
 #[derive(Clone, Copy, Debug, Default)]
 struct SideNow {
     applied: (f64, f64),
-    /// The built-in load's resultant now [N; N·m in torsion].
-    rotor: f64,
+    periodic: SideLoad,
     tip_acceleration: f64,
     root: RootLoads,
 }
@@ -163,18 +154,21 @@ pub struct RootLoads {
 }
 
 impl Family {
-    /// At rest at `time` with no external load, under one built-in load per side.
-    pub fn new(basis: Arc<Basis>, drives: Vec<RotorDrive>, time: f64) -> Family {
+    /// At rest at `time` with no external load, under periodic loads `periodic`.
+    pub fn new(basis: Arc<Basis>, periodic: Vec<Arc<PeriodicLoad>>, time: f64) -> Family {
         let (n, sides) = (basis.modes.len(), basis.sides.len());
-        let drives: Vec<Drive> =
-            drives.into_iter().enumerate().map(|(side, rotor)| Drive { side, rotor, phasors: Vec::new() }).collect();
-        let mean = |d: &Drive, n: usize| d.rotor.amplitudes.get(n).and_then(|a| a.first().copied()).unwrap_or(0.0);
-        let rotor_mean =
-            (0..n).map(|k| drives.iter().skip(1).fold(mean(&drives[0], k), |s, d| s + mean(d, k))).collect();
-        let turning = drives.iter().any(|d| !d.rotor.harmonics.is_empty());
+        let mean_of = |l: &PeriodicLoad, n: usize| l.modal[n].first().map_or(0.0, |a| a.re);
+        let mean = (0..n)
+            .map(|k| match periodic.split_first() {
+                Some((first, rest)) => rest.iter().fold(mean_of(first, k), |s, l| s + mean_of(l, k)),
+                None => 0.0,
+            })
+            .collect();
+        let periodic: Vec<Turning> = periodic.into_iter().map(|l| Turning::new(l, time)).collect();
+        let turning = !periodic.is_empty();
         let terms =
             basis.modes.iter().map(|m| m.oscillator).map(|o| [2.0 * o.zeta * o.omega, o.omega * o.omega]).collect();
-        let (cache, strip_matrix) = (StepCache::empty(n, &drives), Arc::new(StripMatrix::new(&basis.components)));
+        let (cache, strip_matrix) = (StepCache::empty(n), Arc::new(StripMatrix::new(&basis.components)));
         let mut family = Family {
             cache,
             strip_matrix,
@@ -188,9 +182,8 @@ impl Family {
             rates: vec![Loads::default(); sides],
             force: ModalLoad::new(n),
             force_rate: ModalLoad::new(n),
-            drives,
-            rotor_mean,
-            periodic: None,
+            periodic,
+            mean,
             ramping: false,
             strip_resultant: vec![(0.0, 0.0); sides],
             strip_gauge_moments: vec![Cell::new(None); sides],
@@ -201,19 +194,9 @@ impl Family {
         family
     }
 
-    /// The same family under a periodic load of its own (a load file's) besides the drives, at `time`.
-    pub fn with_periodic(mut self, load: Option<Arc<PeriodicLoad>>, time: f64) -> Family {
-        if let Some(load) = load {
-            self.periodic = Some(Box::new(Turning::new(load, time)));
-            (self.turning, self.idle) = (true, false);
-            self.stale.set(true);
-        }
-        self
-    }
-
-    /// Its periodic load of its own, if any.
-    pub fn periodic(&self) -> Option<&PeriodicLoad> {
-        self.periodic.as_deref().map(|t| &*t.load)
+    /// The periodic loads on it, in the order it was made with.
+    pub fn periodic_loads(&self) -> impl Iterator<Item = &PeriodicLoad> {
+        self.periodic.iter().map(|t| &*t.load)
     }
 
     /// A family of no plane and no mode: idle for ever, an unused slot.
@@ -257,17 +240,12 @@ impl Family {
         &self.loads[side]
     }
 
-    /// The built-in load on side `side`.
-    pub fn drive(&self, side: usize) -> &RotorDrive {
-        &self.drives[side].rotor
-    }
-
     /// At rest, unloaded and undriven: its step costs nothing.
     pub fn is_idle(&self) -> bool {
         self.idle
     }
 
-    /// Whether its built-in loads turn with time.
+    /// Whether periodic loads act on it (they turn with time).
     pub fn is_turning(&self) -> bool {
         self.turning
     }
@@ -312,39 +290,19 @@ impl Family {
     }
 
     /// Starts at the static equilibrium of the loads now, q = f/ω², q̇ = 0
-    /// (the held loads, the root's motion and the drives' constant parts);
+    /// (the held loads, the root's motion and the periodic loads' means);
     /// `periodic` adds the steady periodic response to each harmonic of the
-    /// drives, the particular solution at its phase now. Err((mode, side,
-    /// harmonic)) names an undamped mode at a harmonic's frequency (to
+    /// periodic loads, the particular solution at its phase now. Err((mode,
+    /// load, harmonic)) names an undamped mode at a harmonic's frequency (to
     /// 1e-9), where no periodic response exists.
     pub fn start_steady(&mut self, periodic: bool) -> Result<(), (usize, usize, usize)> {
         let n = self.basis.modes.len();
         let (mut q, mut q_dot) = (vec![0.0; n], vec![0.0; n]);
         for (k, mode) in self.basis.modes.iter().enumerate() {
             let osc = mode.oscillator;
-            let w2 = osc.omega * osc.omega;
-            q[k] = (self.force.modal[k] + self.rotor_mean[k]) / w2;
-            for drive in self.drives.iter().filter(|d| periodic && !d.phasors.is_empty()) {
-                let harmonics = drive.rotor.harmonics.iter().zip(&drive.rotor.amplitudes[k]).zip(&drive.phasors);
-                for (j, ((h, amplitude), z)) in harmonics.enumerate().skip(1) {
-                    // x'' + 2ζω x' + ω² x = Re(a z e^{iνt}): x = Re(a z e^{iνt} / (ω² − ν² + 2iζων))
-                    let nu = h.frequency;
-                    let receptance = Complex64::new(w2 - nu * nu, 2.0 * osc.zeta * osc.omega * nu);
-                    // undamped within rounding of ν = ω: a response 10⁹ times the static one, or none
-                    if osc.zeta == 0.0 && (w2 - nu * nu).abs() <= 1e-9 * w2 {
-                        return Err((k, drive.side, j));
-                    }
-                    let x = amplitude * z / receptance;
-                    q[k] += x.re;
-                    q_dot[k] += (Complex64::new(0.0, nu) * x).re;
-                }
-            }
-        }
-        if let Some(t) = &self.periodic {
-            for (k, mode) in self.basis.modes.iter().enumerate() {
-                // Err: the harmonic, on no side of the drives'
-                let (x, v) = t.steady(k, mode.oscillator, periodic).map_err(|h| (k, usize::MAX, h))?;
-                (q[k], q_dot[k]) = (q[k] + x, q_dot[k] + v);
+            q[k] = (self.force.modal[k] + self.mean[k]) / (osc.omega * osc.omega);
+            for (i, load) in self.periodic.iter().enumerate().filter(|_| periodic) {
+                load.add_steady(k, osc, &mut q[k], &mut q_dot[k]).map_err(|h| (k, i, h))?;
             }
         }
         (self.q, self.q_dot) = (q, q_dot);
@@ -449,40 +407,29 @@ impl Family {
         for ((a, [damping, stiffness]), ((x, v), f)) in now.accel.iter_mut().zip(&self.terms).zip(motion) {
             *a = f - damping * v - stiffness * x;
         }
-        let turning = self.turning;
-        if turning {
-            for drive in self.drives.iter().filter(|d| !d.phasors.is_empty()) {
-                for (a, amplitudes) in now.accel.iter_mut().zip(&drive.rotor.amplitudes) {
-                    *a += amplitudes.iter().zip(&drive.phasors).map(|(r, z)| r * z.re).sum::<f64>();
-                }
-            }
-        }
-        if let Some(t) = &self.periodic {
+        for t in &self.periodic {
             for (n, a) in now.accel[..self.q.len()].iter_mut().enumerate() {
                 *a += t.modal_force(n);
             }
         }
         // A family of one plane (each, where nothing is offset) by its one side, known.
         match self.loads.len() {
-            1 => self.refresh_side(0, now, turning),
-            sides => (0..sides).for_each(|side| self.refresh_side(side, now, turning)),
+            1 => self.refresh_side(0, now),
+            sides => (0..sides).for_each(|side| self.refresh_side(side, now)),
         }
     }
 
     /// Side `side`'s applied loads, tip acceleration and root loads, now.
     #[inline(always)]
-    fn refresh_side(&self, side: usize, now: &mut Now, turning: bool) {
-        let (r, out) = (&self.drives[side].rotor, &mut now.sides[side]);
-        out.rotor = if turning { r.scale * self.drives[side].resultant() } else { 0.0 };
-        out.applied = applied(r.shape, &self.loads[side], self.strip_resultant[side], out.rotor, self.basis.length);
-        if let Some(t) = &self.periodic {
-            let (force, moment) = t.resultant(side);
-            out.applied = (out.applied.0 + force, out.applied.1 + moment);
-        }
+    fn refresh_side(&self, side: usize, now: &mut Now) {
+        let out = &mut now.sides[side];
+        out.periodic = SideLoad::default();
+        self.periodic.iter().for_each(|t| t.add_to(side, &mut out.periodic));
+        out.applied = out.periodic.applied(&self.loads[side], self.strip_resultant[side], self.basis.length);
         (out.tip_acceleration, out.root) = self.inertia_balance(side, out.applied, &now.accel);
     }
 
-    /// Moves the drives' phasors to `time`.
+    /// Moves the periodic loads' phasors to `time`.
     #[inline]
     pub fn update_phasors(&mut self, time: f64) {
         if self.turning {
@@ -492,12 +439,7 @@ impl Family {
 
     #[inline(never)]
     fn turn_phasors(&mut self, time: f64) {
-        for drive in self.drives.iter_mut().filter(|d| !d.rotor.harmonics.is_empty()) {
-            drive.turn(time);
-        }
-        if let Some(t) = self.periodic.as_mut() {
-            t.turn(time);
-        }
+        self.periodic.iter_mut().for_each(|t| t.turn(time));
         self.stale.set(true);
     }
 
@@ -506,17 +448,6 @@ impl Family {
             return;
         }
         let (modes, cache) = (&self.basis.modes, &mut self.cache);
-        for (d, rotor) in self.drives.iter().zip(&mut cache.rotor) {
-            let orders = d.rotor.harmonics.iter().skip(1);
-            let responses = modes.iter().zip(&d.rotor.amplitudes).flat_map(|(m, amplitudes)| {
-                orders
-                    .clone()
-                    .zip(amplitudes.iter().skip(1))
-                    .map(move |(harm, amp)| m.oscillator.harmonic_response(h, harm.frequency).map(|r| r * *amp))
-            });
-            rotor.clear();
-            rotor.extend(responses);
-        }
         cache.modes.clear();
         cache.modes.extend(modes.iter().map(|m| ModeStep::from(m.oscillator.coefficients(h))));
         cache.h = h;
@@ -537,7 +468,7 @@ impl Family {
     fn step_moving(&mut self, h: f64) -> bool {
         self.step_cache(h);
         let cache = &self.cache;
-        let inputs = cache.modes.iter().zip(&self.force.modal).zip(&self.force_rate.modal).zip(&self.rotor_mean);
+        let inputs = cache.modes.iter().zip(&self.force.modal).zip(&self.force_rate.modal).zip(&self.mean);
         // 0·y is ±0 for a finite y and NaN otherwise: one sum of them tells
         // whether the whole state stayed finite, at no branch per mode.
         let mut probe = [0.0; 2];
@@ -551,20 +482,7 @@ impl Family {
             for ((((c, &f), &f_rate), &mean), (x, v)) in inputs.zip(states) {
                 [*x, *v] = c.advance(*x, *v, f + mean, f_rate);
             }
-            for (drive, responses) in self.drives.iter().zip(&cache.rotor) {
-                let phasors = drive.phasors.get(1..).unwrap_or(&[]);
-                if phasors.is_empty() {
-                    continue;
-                }
-                let states = self.q.iter_mut().zip(self.q_dot.iter_mut());
-                for ((x, v), per_mode) in states.zip(responses.chunks_exact(phasors.len())) {
-                    for (z, [dx, dv]) in phasors.iter().zip(per_mode) {
-                        *x += (z * dx).re;
-                        *v += (z * dv).re;
-                    }
-                }
-            }
-            if let Some(t) = self.periodic.as_mut() {
+            for t in self.periodic.iter_mut() {
                 t.step(h, self.basis.modes.iter().map(|m| m.oscillator), &mut self.q, &mut self.q_dot);
             }
             for (x, v) in self.q.iter().zip(&self.q_dot) {
@@ -586,9 +504,9 @@ impl Family {
     }
 
     /// The family as its own time derivative: state (q̇, q̈), the loads'
-    /// rates as loads (held rates: their own rates are zero), the drives'
-    /// phasors differentiated. Every output is linear in the state, the loads
-    /// and the rotor forcing, so each output read of it is that output's
+    /// rates as loads (held rates: their own rates are zero), the periodic
+    /// loads' phasors differentiated. Every output is linear in the state, the
+    /// loads and the periodic forcing, so each output read of it is that output's
     /// exact time derivative now; applied twice, the second derivative.
     pub fn derivative(&self) -> Family {
         let mut d = self.clone();
@@ -599,22 +517,14 @@ impl Family {
         d.force = self.force_rate.clone();
         d.force_rate = ModalLoad::new(self.basis.modes.len());
         d.ramping = false;
-        // d/dt e^{i(mNΩt + θ)} = i mNΩ e^{i(...)}: the mean (m = 0) drops out.
-        for drive in d.drives.iter_mut() {
-            for (z, h) in drive.phasors.iter_mut().zip(&drive.rotor.harmonics) {
-                *z *= Complex64::new(0.0, h.frequency);
-            }
-        }
-        if let Some(t) = d.periodic.as_mut() {
-            t.differentiate();
-        }
+        d.periodic.iter_mut().for_each(Turning::differentiate);
         (0..d.loads.len()).for_each(|side| d.update_strip_resultant(side));
         d.stale.set(true);
         d
     }
 
     /// The family's linear part at a perturbation: each side's state
-    /// `delta.q`, `delta.q_dot` and loads `delta.loads`, the drives' forcing
+    /// `delta.q`, `delta.q_dot` and loads `delta.loads`, the periodic forcing
     /// (which depends on time alone) removed. Its outputs are the exact
     /// directional derivatives of the outputs along that perturbation: the
     /// model is linear in its state and loads.
@@ -624,10 +534,7 @@ impl Family {
         d.force_rate = ModalLoad::new(self.basis.modes.len());
         d.rates = vec![Loads::default(); self.rates.len()];
         d.set_state(rest, 0.0).expect("a perturbation of this family's own shape");
-        d.drives.iter_mut().for_each(|drive| drive.phasors.iter_mut().for_each(|z| *z = Complex64::new(0.0, 0.0)));
-        if let Some(t) = d.periodic.as_mut() {
-            t.silence();
-        }
+        d.periodic.iter_mut().for_each(Turning::silence);
         d.ramping = false;
         d.stale.set(true);
         d
@@ -694,16 +601,10 @@ impl Family {
     pub fn gauge_moment(&self, side: usize, k: usize) -> f64 {
         let now = self.now();
         let g = &self.basis.sides[side].gauges[k];
-        let loads = &self.loads[side];
-        let rotor = now.sides[side].rotor;
-        let applied = match self.drives[side].rotor.shape {
-            DriveShape::HalfSine => g.per_total * loads.total + g.per_tip * loads.tip + g.per_rotor * rotor,
-            DriveShape::Tip => g.per_total * loads.total + g.per_tip * (loads.tip + rotor),
-        };
-        let applied = match &self.periodic {
-            Some(t) => applied + t.gauge_moment(side, k),
-            None => applied,
-        };
+        let mut applied = now.sides[side].periodic.gauge_moment(g, &self.loads[side]);
+        for m in self.periodic.iter().filter_map(|t| t.gauge_moment(side, k)) {
+            applied += m;
+        }
         self.gauge_balance(side, k, applied + self.strip_gauge_moment(side, k), &now.accel)
     }
 

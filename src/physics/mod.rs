@@ -12,7 +12,7 @@
 //! - `given`: the boom of a modal model file, its modes one family of all three planes;
 //! - `boom`: the configured boom, with a basis per family (a plane each, or planes coupled);
 //! - `family`: one family's modes in motion;
-//! - `load`, `oscillator`, `simulation`: the loads, the exact step, the boom in motion;
+//! - `load`, `oscillator`, `simulation`: the held loads, the exact step, the boom in motion;
 //! - `frf`: the boom in the frequency domain, H(iω) of its exact linear part.
 
 pub mod basis;
@@ -32,8 +32,9 @@ pub mod shape;
 pub mod simulation;
 pub mod structure;
 
+pub use crate::loads::{main_rotor::RotorLoad, tail_rotor::TailRotor};
 pub use boom::{Boom, BoomConfig, MAX_MODES};
-pub use load::{LoadShape, Loads, RotorLoad, TailRotor, STRIPS};
+pub use load::{LoadShape, Loads, STRIPS};
 pub use modes::{ModeShape, Roots};
 pub use section::{BoomGeometry, Section};
 pub use simulation::{BoomState, RootLoads, Simulation};

@@ -6,7 +6,7 @@
 use crate::error::ParamError;
 use crate::physics::basis::{Basis, Side};
 use crate::physics::boom::{Boom, BoomConfig, Start, MAX_MODES};
-pub use crate::physics::family::{DriveShape, Family, FamilyState, RootLoads, RotorDrive};
+pub use crate::physics::family::{Family, FamilyState, RootLoads};
 use crate::physics::load::Loads;
 use crate::physics::load::STRIPS;
 use crate::physics::structure::Plane;
@@ -62,7 +62,7 @@ impl Simulation {
     pub fn new(config: BoomConfig) -> Result<Simulation, ParamError> {
         let boom = Boom::new(config)?;
         let families = std::array::from_fn(|f| match boom.families.get(f) {
-            Some(basis) => Family::new(basis.clone(), boom.drives(f), 0.0).with_periodic(boom.periodic(f), 0.0),
+            Some(basis) => Family::new(basis.clone(), boom.periodic_loads(f), 0.0),
             None => Family::empty(),
         });
         let places = Plane::ALL.map(|p| boom.place(p));
@@ -142,31 +142,18 @@ impl Simulation {
             Start::Periodic => true,
         };
         for f in 0..self.families.len() {
-            if let Err((mode, side, harmonic)) = self.families[f].start_steady(periodic) {
+            if let Err((mode, load, harmonic)) = self.families[f].start_steady(periodic) {
                 let basis = &self.boom.families[f];
                 let m = &basis.modes[mode];
                 let number = basis.modes[..mode].iter().filter(|o| o.plane == m.plane).count() + 1;
-                if side == usize::MAX {
-                    let load = self.families[f].periodic().expect("a harmonic of the family's periodic load");
-                    let why = format!(
-                        "no steady periodic response exists: {} mode {number} ({:.3} Hz) is undamped and exactly at harmonic {harmonic} \
-                         of the load file ({:.3} Hz); set zeta > 0, or start at rest (1) or static (2)",
-                        m.plane.name(),
-                        m.oscillator.omega / (2.0 * std::f64::consts::PI),
-                        load.frequencies[harmonic] / (2.0 * std::f64::consts::PI),
-                    );
-                    return Err(ParamError::new("initialState", 3.0, why));
-                }
-                let plane = basis.sides[side].plane;
-                let h = &self.families[f].drive(side).harmonics[harmonic];
-                let rotor = if plane == Plane::Vertical { "main rotor's" } else { "tail rotor's" };
+                let load = self.families[f].periodic_loads().nth(load).expect("the load start_steady names");
                 let why = format!(
-                    "no steady periodic response exists: {} mode {number} ({:.3} Hz) is undamped and exactly at harmonic {} \
-                     of the {rotor} blade passage ({:.3} Hz); set zeta > 0, or start at rest (1) or static (2)",
+                    "no steady periodic response exists: {} mode {number} ({:.3} Hz) is undamped and exactly at harmonic {harmonic} \
+                     of {} ({:.3} Hz); set zeta > 0, or start at rest (1) or static (2)",
                     m.plane.name(),
                     m.oscillator.omega / (2.0 * std::f64::consts::PI),
-                    h.order,
-                    h.frequency / (2.0 * std::f64::consts::PI),
+                    load.name,
+                    load.frequencies[harmonic] / (2.0 * std::f64::consts::PI),
                 );
                 return Err(ParamError::new("initialState", 3.0, why));
             }
@@ -318,11 +305,6 @@ impl<'a> PlaneView<'a> {
     #[inline(always)]
     pub fn coordinate(&self, n: usize) -> f64 {
         self.family.coordinate(self.side, n)
-    }
-
-    #[inline]
-    pub fn drive(&self) -> &'a RotorDrive {
-        self.family.drive(self.side)
     }
 
     /// Tip deflection (twist in torsion), relative to the moving root [m, rad].
