@@ -11,7 +11,8 @@
 //! - `export`: a parametric boom written as a modal model file;
 //! - `given`: the boom of a modal model file, its modes one family of all three planes;
 //! - `boom`: the configured boom, with a basis per family (a plane each, or planes coupled);
-//! - `family`: one family's modes in motion;
+//! - `family`: one family's modes in motion: its modal state and outputs;
+//! - `modal_load`: the held loads on a family's modes, kept in parts so a new point load is cheap;
 //! - `load`, `oscillator`, `simulation`: the held loads, the exact step, the boom in motion;
 //! - `frf`: the boom in the frequency domain, H(iω) of its exact linear part.
 
@@ -23,6 +24,7 @@ pub mod fe;
 pub mod frf;
 pub mod given;
 pub mod load;
+mod modal_load;
 pub mod model_file;
 pub mod modes;
 pub mod oscillator;
