@@ -1,9 +1,9 @@
 //! ns per step of a periodic load file against eq. (2): a file of 40
 //! harmonics (80 azimuths a revolution) in all three axes on 10 modes in
 //! each plane, at 20 and at 200 stations (the step's cost follows harmonics
-//! × modes, not the table's size), at 10 and 20 harmonics, beside eq. (2)'s
-//! built-in step on the same boom; and the cost of making the load (DFT,
-//! exact projection) at each table size.
+//! × modes, not the table's size), at 10 and 20 harmonics, on 2 and 5 modes
+//! a plane, beside eq. (2)'s built-in step on the same boom; and the cost of
+//! making the load (DFT, exact projection) at each table size.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use std::fmt::Write;
@@ -38,13 +38,19 @@ fn with_file(stations: usize, harmonics: usize) -> BoomConfig {
     c
 }
 
+/// The 40-harmonic file at 20 stations on `modes` modes in each plane.
+fn on_modes(modes: usize) -> BoomConfig {
+    BoomConfig { modes, torsion_modes: modes, ..with_file(20, 0) }
+}
+
 fn step(c: &mut Criterion) {
     let mut group = c.benchmark_group("loads_step");
     let mut eq2 = config();
     eq2.rotor.enabled = true;
     let runs = [("eq2", eq2), ("file_40h_20st", with_file(20, 0)), ("file_40h_200st", with_file(200, 0))]
         .into_iter()
-        .chain([10, 20].map(|h| (if h == 10 { "file_10h_20st" } else { "file_20h_20st" }, with_file(20, h))));
+        .chain([10, 20].map(|h| (if h == 10 { "file_10h_20st" } else { "file_20h_20st" }, with_file(20, h))))
+        .chain([(2, "file_40h_20st_2modes"), (5, "file_40h_20st_5modes")].map(|(n, name)| (name, on_modes(n))));
     for (name, config) in runs {
         let mut sim = Simulation::new(config).unwrap();
         group.bench_function(BenchmarkId::from_parameter(name), |b| b.iter(|| black_box(sim.step(H))));
