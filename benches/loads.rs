@@ -8,13 +8,13 @@
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use std::fmt::Write;
 use std::sync::Arc;
-use tailboom::loads::table::Table;
+use tailboom::loads::table::Samples;
 use tailboom::{BoomConfig, Simulation};
 
 const H: f64 = 1e-3;
 
 /// A revolution of 80 azimuths at `stations` stations, every harmonic up to 40 present, all three axes.
-fn table(stations: usize, length: f64) -> Table {
+fn table(stations: usize, length: f64) -> Samples {
     let mut s = String::from("# period = revolution\nazimuth [deg], x [m], q_z [N/m], q_y [N/m], t_x [N.m/m]\n");
     for k in 0..80 {
         let psi = std::f64::consts::TAU * k as f64 / 80.0;
@@ -24,7 +24,7 @@ fn table(stations: usize, length: f64) -> Table {
             writeln!(s, "{}, {x}, {}, {}, {}", 4.5 * k as f64, 50.0 * f, -20.0 * f, 2.0 * f).unwrap();
         }
     }
-    Table::parse(&s).unwrap()
+    Samples::parse(&s).unwrap()
 }
 
 fn config() -> BoomConfig {
@@ -33,7 +33,7 @@ fn config() -> BoomConfig {
 
 fn with_file(stations: usize, harmonics: usize) -> BoomConfig {
     let mut c = config();
-    c.loads.table = Some(Arc::new(table(stations, c.geometry.length)));
+    c.loads.file = Some(Arc::new(table(stations, c.geometry.length)));
     c.loads.harmonics = harmonics;
     c
 }

@@ -30,12 +30,12 @@ fn revolution(config: BoomConfig) -> [(f64, f64); 3] {
 
 fn main() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/loads/wake_lag.csv");
-    let table = table::read(&path).unwrap();
+    let text = std::fs::read_to_string(&path).unwrap();
     let base = BoomConfig { zeta: 0.02, start: Start::Periodic, ..BoomConfig::default() };
     let mut eq2 = base.clone();
     eq2.rotor.enabled = true;
     let mut file = base.clone();
-    file.loads.table = Some(Arc::new(table));
+    file.loads.file = Some(Arc::new(table::Samples::parse(&text).unwrap()));
     println!("peak-to-peak over one revolution, periodic start, zeta = 0.02");
     println!("{:<16} {:>14} {:>16} {:>14} {:>16}", "plane", "eq. (2) tip", "eq. (2) root", "file tip", "file root");
     for (p, ((a, b), (c, d))) in revolution(eq2).into_iter().zip(revolution(file)).enumerate() {

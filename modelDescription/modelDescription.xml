@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TailBoom" guid="{5afd7976-3a06-9969-3e71-0fc659150ede}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli beam in vertical and lateral bending and in torsion (Batrakov et al. 2017, with taper, concentrated masses, a flexible root and a moving fuselage), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TailBoom" guid="{452e9679-6ca2-c50f-2112-7bf7d306255a}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli beam in vertical and lateral bending and in torsion (Batrakov et al. 2017, with taper, concentrated masses, a flexible root and a moving fuselage), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="TailBoom" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="TailBoom" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1411,6 +1411,9 @@
     </ScalarVariable>
     <ScalarVariable name="loads.harmonics" valueReference="440" description="Harmonics of loads.file kept: the mean and the first K of its period; 0: every one the table resolves" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="loads.period" valueReference="441" description="What the rows of loads.file cover: 0 as the file&apos;s header line `# period = ...` says (it must then have one), 1 one revolution of the main rotor (azimuth over 360 deg), 2 one blade passage (over 360/rotor.N deg); a header naming another period is refused" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -6,89 +6,15 @@
 //! initialization and the instance initialises once the file is unset;
 //! the harmonics and their residual are logged; an FMU state belongs to its file.
 
-use fmi::fmi2::CallbackFunctions;
-use log::Level;
-use std::ffi::CString;
-use std::path::Path;
 use std::ptr::null_mut;
 use std::sync::Arc;
 use tailboom::fmi::abi::*;
-use tailboom::fmi::model::TAIL_BOOM;
-use tailboom::fmi::variables::by_name;
 use tailboom::{BoomConfig, Plane, Simulation};
 
 mod common;
-use common::log_lines::{init_logging, lines};
+use common::loads_fmu::{Fmu, ERROR, OK, OUTPUTS, WAKE};
+use common::log_lines::lines;
 use common::modes_file::{temp_dir, write};
-
-const OK: fmi2Status = 0;
-const ERROR: fmi2Status = 3;
-
-fn vr(name: &str) -> u32 {
-    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
-}
-
-const WAKE: &str = include_str!("data/loads/wake_lag.csv");
-
-struct Fmu {
-    c: fmi2Component,
-    name: String,
-}
-
-impl Fmu {
-    fn new(name: &str, dir: &Path) -> Fmu {
-        init_logging();
-        let cb: &'static CallbackFunctions = Box::leak(Box::new(CallbackFunctions::default()));
-        let callbacks = cb as *const CallbackFunctions as *const fmi2CallbackFunctions;
-        let (cname, guid) = (CString::new(name).unwrap(), CString::new(TAIL_BOOM.guid()).unwrap());
-        let uri = CString::new(format!("file://{}", dir.display())).unwrap();
-        let c = unsafe { fmi2Instantiate(cname.as_ptr(), 1, guid.as_ptr(), uri.as_ptr(), callbacks, 0, 1) };
-        assert!(!c.is_null(), "{:?}", lines(name));
-        Fmu { c, name: name.into() }
-    }
-
-    fn set_file(&self, value: &str) -> fmi2Status {
-        let value = CString::new(value).unwrap();
-        unsafe { fmi2SetString(self.c, &vr("loads.file"), 1, &value.as_ptr()) }
-    }
-
-    fn set_real(&self, name: &str, x: f64) {
-        assert_eq!(unsafe { fmi2SetReal(self.c, &vr(name), 1, &x) }, OK);
-    }
-
-    fn enter(&self) {
-        assert_eq!(unsafe { fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
-        assert_eq!(unsafe { fmi2EnterInitializationMode(self.c) }, OK);
-    }
-
-    fn exit(&self) -> fmi2Status {
-        unsafe { fmi2ExitInitializationMode(self.c) }
-    }
-
-    #[track_caller]
-    fn step(&self, t: f64, h: f64) {
-        assert_eq!(unsafe { fmi2DoStep(self.c, t, h, 1) }, OK, "{:?}", lines(&self.name));
-    }
-
-    fn get(&self, name: &str) -> f64 {
-        let mut x = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut x) }, OK);
-        x
-    }
-
-    /// The last line logged since `before` lines.
-    fn new_lines(&self, before: usize) -> Vec<(Level, String)> {
-        lines(&self.name)[before..].to_vec()
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) };
-    }
-}
-
-const OUTPUTS: [&str; 6] = ["tip.w", "tip.v", "tip.phi", "root.M", "root.M_lat", "root.Q"];
 
 #[test]
 fn a_run_with_the_file_is_the_physics_run_to_the_bit() {
@@ -108,7 +34,7 @@ fn a_run_with_the_file_is_the_physics_run_to_the_bit() {
     );
     assert!(log.iter().any(|(_, m)| m.contains("q_z, the residual of the harmonics kept at the samples")), "{log:#?}");
     let mut config = BoomConfig { zeta: 0.02, ..BoomConfig::default() };
-    config.loads.table = Some(Arc::new(tailboom::loads::table::Table::parse(WAKE).unwrap()));
+    config.loads.file = Some(Arc::new(tailboom::loads::table::Samples::parse(WAKE).unwrap()));
     config.loads.scale = 1.5;
     let mut sim = Simulation::new(config).unwrap();
     let h = 1e-3;

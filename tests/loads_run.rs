@@ -8,14 +8,14 @@
 use std::f64::consts::TAU;
 use std::fmt::Write;
 use std::sync::Arc;
-use tailboom::loads::table::Table;
+use tailboom::loads::table::Samples;
 use tailboom::physics::boom::Start;
 use tailboom::physics::family::{DriveShape, Family, RotorDrive};
 use tailboom::physics::model_file::{ModalModel, Model};
 use tailboom::{BoomConfig, Loads, Plane, PointMass, RotorLoad, Simulation, STRIPS};
 
 /// Eq. (2)'s c_F = α1 g(θ) as a blade-passage file of 360 azimuths, uniform at `stations`.
-fn eq2_file(rotor: &RotorLoad, stations: &[f64]) -> Table {
+fn eq2_file(rotor: &RotorLoad, stations: &[f64]) -> Samples {
     let mut s = String::from("# period = blade passage\nazimuth [deg], x [m], c_z [1]\n");
     let n = f64::from(rotor.blades);
     for k in 0..360 {
@@ -25,11 +25,11 @@ fn eq2_file(rotor: &RotorLoad, stations: &[f64]) -> Table {
             writeln!(s, "{:.17}, {x:.17}, {:.17e}", (theta / n).to_degrees(), rotor.alpha1 * g).unwrap();
         }
     }
-    Table::parse(&s).unwrap()
+    Samples::parse(&s).unwrap()
 }
 
-fn with_file(mut c: BoomConfig, table: Table) -> BoomConfig {
-    c.loads.table = Some(Arc::new(table));
+fn with_file(mut c: BoomConfig, file: Samples) -> BoomConfig {
+    c.loads.file = Some(Arc::new(file));
     c
 }
 
@@ -109,7 +109,7 @@ fn wake(plane: Plane, i: usize, psi: f64) -> f64 {
 }
 
 /// [`wake`] as a revolution file constant on each strip: each strip's ends as stations, a jump between.
-fn strip_file(length: f64) -> Table {
+fn strip_file(length: f64) -> Samples {
     let mut s = String::from("# period = revolution\nazimuth [deg], x [m], q_z [N/m], q_y [N/m], t_x [N.m/m]\n");
     for k in 0..36 {
         let psi = TAU * k as f64 / 36.0;
@@ -121,7 +121,7 @@ fn strip_file(length: f64) -> Table {
             }
         }
     }
-    Table::parse(&s).unwrap()
+    Samples::parse(&s).unwrap()
 }
 
 /// The tip outputs of every plane.
@@ -177,7 +177,7 @@ fn strip_inputs_held_first_order_converge_to_the_files_exact_run() {
 }
 
 /// A steady load (the same at every azimuth), piecewise linear on irregular stations.
-fn mean_file(length: f64) -> (Table, Vec<f64>, [Vec<f64>; 3]) {
+fn mean_file(length: f64) -> (Samples, Vec<f64>, [Vec<f64>; 3]) {
     let stations: Vec<f64> = [0.0, 0.04, 0.1, 0.25, 0.4, 0.55, 0.7, 0.9, 1.0].iter().map(|x| x * length).collect();
     let value = |p: usize, x: f64| {
         [[60.0, -30.0], [-12.0, 20.0], [1.5, -0.5]][p][0]
@@ -191,7 +191,7 @@ fn mean_file(length: f64) -> (Table, Vec<f64>, [Vec<f64>; 3]) {
         }
     }
     let values = std::array::from_fn(|p| stations.iter().map(|&x| value(p, x)).collect());
-    (Table::parse(&s).unwrap(), stations, values)
+    (Samples::parse(&s).unwrap(), stations, values)
 }
 
 /// ∫ f dx and ∫ f x dx of a load linear between stations, by Simpson's rule on each piece (exact to cubics).

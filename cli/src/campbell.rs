@@ -52,6 +52,8 @@ pub struct CampbellArgs {
     /// largest) instead of 1/rev, N/rev and 2N/rev
     #[arg(long, value_name = "CSV")]
     loads: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    period: crate::loads::PeriodArgs,
     /// The real boom's parameters, e.g. --set taper=true --set mass[1].m=30
     #[command(flatten)]
     params: ParamArgs,
@@ -119,9 +121,9 @@ struct Order {
 
 /// The orders per revolution a load file contains: each harmonic (h ≥ 1) whose
 /// amplitude on any axis and station exceeds 1e-6 of the largest harmonic's.
-fn file_orders(path: &std::path::Path, blades: u32) -> Result<Vec<Order>> {
-    use tailboom::loads::{fourier::Spectrum, table};
-    let table = table::read(path).map_err(|e| anyhow!(e))?;
+fn file_orders(path: &std::path::Path, period: &crate::loads::PeriodArgs, blades: u32) -> Result<Vec<Order>> {
+    use tailboom::loads::fourier::Spectrum;
+    let table = period.read(path)?;
     let per_rev = table.blades().unwrap_or(1);
     if table.blades().is_some_and(|b| b != blades) {
         bail!("--loads {}: a blade passage of {per_rev} blades, and --blades {blades}", path.display());
@@ -149,8 +151,9 @@ pub fn run(args: &CampbellArgs) -> Result<()> {
         bail!("--modes {}: 1…{MAX_MODES}", args.modes);
     }
     let n = args.blades;
+    args.period.parameter(args.loads.as_deref())?;
     let orders = match &args.loads {
-        Some(path) => file_orders(path, n)?,
+        Some(path) => file_orders(path, &args.period, n)?,
         None => vec![
             Order { multiple: 1.0, name: "1/rev".into(), color: RGBColor(40, 40, 40) },
             Order { multiple: f64::from(n), name: format!("N/rev ({n}/rev)"), color: PALETTE[4] },

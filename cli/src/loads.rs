@@ -1,20 +1,52 @@
 //! `tailboom loads --file F`: a periodic load file's harmonic content per
 //! axis and the residual of the harmonics kept, and its load map (station
-//! against azimuth) beside the map its harmonics rebuild.
+//! against azimuth) beside the map its harmonics rebuild. And `--period`,
+//! which every command that takes a load file takes.
 
 use crate::heatmap::{self, Heatmap};
 use crate::OutArgs;
-use anyhow::{anyhow, Result};
+use anyhow::{anyhow, bail, Result};
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::Args;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use tailboom::loads::fourier::{AxisHarmonics, Spectrum};
 use tailboom::loads::table::{self, Period, Table};
+
+/// `--period`: what a load file's rows cover, as the FMU's `loads.period` says it.
+#[derive(Args, Clone, Debug, Default)]
+pub struct PeriodArgs {
+    /// What the load file's rows cover, the FMU's loads.period: one revolution of the main rotor or one
+    /// blade passage, for a file without a `# period = ...` line (a file naming another period is refused)
+    #[arg(long, value_name = "PERIOD", value_parser = period_parser())]
+    pub period: Option<Period>,
+}
+
+fn period_parser() -> impl TypedValueParser<Value = Period> {
+    PossibleValuesParser::new(Period::ALL.map(Period::slug)).map(|s| Period::from_slug(&s).expect("a listed value"))
+}
+
+impl PeriodArgs {
+    /// `loads.period` = its code, where --period is given beside the load file `file`.
+    pub fn parameter(&self, file: Option<&Path>) -> Result<Option<(String, String)>> {
+        match (self.period, file) {
+            (Some(_), None) => bail!("--period goes with a load file: give --loads FILE"),
+            (p, _) => Ok(p.map(|p| (tailboom::loads::period::PARAMETER.to_string(), p.code().to_string()))),
+        }
+    }
+
+    /// The table of the load file at `path`, over --period (or its header's).
+    pub fn read(&self, path: &Path) -> Result<Table> {
+        table::read(path, self.period).map_err(|e| anyhow!(e))
+    }
+}
 
 #[derive(Args, Debug)]
 pub struct LoadsArgs {
     /// The periodic load file (docs/loads-file.md)
     #[arg(long, value_name = "CSV")]
     file: PathBuf,
+    #[command(flatten)]
+    period: PeriodArgs,
     /// Harmonics kept, as the FMU's loads.harmonics (0: every one the table resolves)
     #[arg(long, default_value_t = 0)]
     harmonics: usize,
@@ -26,7 +58,7 @@ pub struct LoadsArgs {
 }
 
 pub fn run(args: &LoadsArgs) -> Result<()> {
-    let table = table::read(&args.file).map_err(|e| anyhow!(e))?;
+    let table = args.period.read(&args.file)?;
     let spectrum = Spectrum::new(&table, args.harmonics);
     let period = match table.period {
         Period::Revolution => "one revolution".to_string(),

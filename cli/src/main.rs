@@ -74,6 +74,7 @@ enum Command {
     /// governing_strain and fatigue_output; and error (empty where the case ran). Also draws
     /// DIR/sweep_map.png. Cases already in DIR/sweep.csv are skipped. The cases come from --cases,
     /// --grid, or --sample N with --dist NAME=normal(MEAN,SD) / NAME=uniform(LO,HI) (seeded, --lhs).
+    /// As in simulate, --loads turns the built-in rotor load, eq. (2), off unless --rotor.
     Sweep(sweep::SweepArgs),
     /// FRFs of the exact modal model: every chosen output per unit of every chosen load input.
     ///

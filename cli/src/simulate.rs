@@ -35,9 +35,6 @@ pub struct SimulateArgs {
     /// columns [N, N/m], linearly interpolated; turns the built-in rotor load off unless --rotor
     #[arg(long, value_name = "CSV")]
     pub load: Option<PathBuf>,
-    /// Keep the built-in rotor load on together with --load or --loads
-    #[arg(long)]
-    pub rotor: bool,
     #[command(flatten)]
     pub random: RandomArgs,
     /// Also load the tip with the FMU's built-in tail rotor (tailRotor.enabled): its thrust, 2 kN mean
@@ -96,9 +93,15 @@ pub struct RunArgs {
     pub fmu: Option<PathBuf>,
     /// A periodic load file (docs/loads-file.md), the FMU's loads.file: one period of the boom's sectional
     /// loads by azimuth and station, every harmonic integrated exactly. Not --load, a load history fed as
-    /// inputs. In simulate it turns eq. (2) off unless --rotor
+    /// inputs. It turns the built-in rotor load, eq. (2), off unless --rotor
     #[arg(long, value_name = "CSV")]
     pub loads: Option<PathBuf>,
+    #[command(flatten)]
+    pub period: crate::loads::PeriodArgs,
+    /// Keep the built-in rotor load, eq. (2), on beside a load of your own (--loads, or simulate's --load
+    /// or --random), which turns it off by default
+    #[arg(long)]
+    pub rotor: bool,
     #[command(flatten)]
     pub params: ParamArgs,
 }
@@ -115,7 +118,16 @@ pub enum Start {
 }
 
 impl RunArgs {
-    pub fn setup(&self, beam: &BeamArgs, rotor: bool) -> Result<Setup> {
+    /// Whether the built-in rotor load, eq. (2), runs: a load of the user's own (--loads, or `own`:
+    /// simulate's --load or --random) turns it off, unless --rotor keeps it on. The one rule of every
+    /// command that runs the FMU.
+    pub fn rotor_load(&self, own: bool) -> bool {
+        self.rotor || !(own || self.loads.is_some())
+    }
+
+    /// The run these options describe, `own` telling whether a load of the user's own beside --loads
+    /// (simulate's --load or --random) acts.
+    pub fn setup(&self, beam: &BeamArgs, own: bool) -> Result<Setup> {
         let step = match self.step {
             Some(h) => h,
             None if self.rotor_f > 0.0 => 1.0 / (360.0 * self.rotor_f),
@@ -136,12 +148,13 @@ impl RunArgs {
             }
             None => None,
         };
-        let params: crate::params::Params = params.chain(file).chain(self.params.resolve()?).collect();
+        let period = self.period.parameter(self.loads.as_deref())?;
+        let params: crate::params::Params = params.chain(file).chain(period).chain(self.params.resolve()?).collect();
         Ok(Setup {
             gamma: beam.gamma()?,
             // The paper's rounded roots belong to its bare boom; a real one has numerical modes.
             paper_roots: !beam.exact_roots && !params.iter().any(|(n, v)| generalises(n, v)),
-            rotor,
+            rotor: self.rotor_load(own),
             q_inf: self.q_inf,
             s_f: self.s_f,
             zeta: self.zeta,
@@ -177,8 +190,7 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     }
     let mut loads = args.load.as_deref().map(LoadHistory::read).transpose()?;
     let random = args.random.random.is_some();
-    let own_loads = loads.is_some() || random || args.run.loads.is_some();
-    let mut setup = args.run.setup(&args.beam, !own_loads || args.rotor)?;
+    let mut setup = args.run.setup(&args.beam, loads.is_some() || random)?;
     if random {
         loads = random_load::for_simulate(&args.random, loads.is_some(), &args.beam, &setup, &args.out.out)?;
     }
@@ -219,7 +231,9 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             (_, true, false) => ", random loads",
             (Some(_), _, true) => ", load history + rotor",
             (Some(_), _, false) => ", load history",
-            (None, _, _) => ", paper rotor load",
+            (None, _, true) if args.run.loads.is_some() => ", load file + rotor",
+            (None, _, false) => ", load file",
+            (None, _, true) => ", paper rotor load",
         }
         .to_string()
             + if args.tail_rotor { " + tail rotor" } else { "" }

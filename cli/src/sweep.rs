@@ -126,7 +126,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     let header = header(&cases, &args.metrics);
     if let Some(path) = &args.cases_out {
         // The run's own options checked too, so that a client learns of a bad one before anything runs.
-        args.run.setup(&args.beam, true)?;
+        args.run.setup(&args.beam, false)?;
         args.metrics.sn.curve()?;
         write_cases(&cases, path)?;
         let mut w = csv::Writer::from_writer(std::io::stdout().lock());
@@ -147,7 +147,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     master::capture_messages();
     let job = Job {
         fmu: &fmu,
-        base: args.run.setup(&args.beam, true)?,
+        base: args.run.setup(&args.beam, false)?,
         cases: &cases,
         args: &args.metrics,
         curve: args.metrics.sn.curve()?,
@@ -215,7 +215,7 @@ fn run_rows(args: &SweepArgs, fmu: &Fmu, cases: &Cases, path: &Path) -> Result<(
 /// process serves many Dask tasks: the FMU is opened once.
 fn serve(args: &SweepArgs, fmu: &Fmu) -> Result<()> {
     master::capture_messages();
-    args.run.setup(&args.beam, true)?; // the options' errors now, not once per chunk
+    args.run.setup(&args.beam, false)?; // the options' errors now, not once per chunk
     args.metrics.sn.curve()?;
     let pool = pool(args)?;
     let mut input = std::io::BufReader::new(std::io::stdin().lock());
@@ -268,7 +268,7 @@ struct Chunk {
 fn rows(args: &SweepArgs, fmu: &Fmu, cases: &Cases, pool: &rayon::ThreadPool) -> Result<Chunk> {
     let job = Job {
         fmu,
-        base: args.run.setup(&args.beam, true)?,
+        base: args.run.setup(&args.beam, false)?,
         cases,
         args: &args.metrics,
         curve: args.metrics.sn.curve()?,

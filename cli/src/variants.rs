@@ -44,7 +44,7 @@ pub fn run(args: &VariantsArgs) -> Result<()> {
         let variant = i as u8 + 1;
         let beam = BeamArgs { variant, gamma: None, exact_roots: args.exact_roots };
         progress.set_message(&format!("variant {variant}"));
-        let trace = fmu.run(&args.run.setup(&beam, true)?, None, &mut progress)?;
+        let trace = fmu.run(&args.run.setup(&beam, false)?, None, &mut progress)?;
         let amplitude_mm = 1e3 * analysis::amplitude(&trace.tip_w);
         let mode = dominant_mode(&trace);
         let carrier = mode.map(|n| trace.frequencies[n - 1]);
@@ -58,11 +58,12 @@ pub fn run(args: &VariantsArgs) -> Result<()> {
     drop(progress);
 
     std::fs::create_dir_all(&args.out.out)?;
-    print_table(&results, &args.run.setup(&BeamArgs { variant: 1, gamma: None, exact_roots: args.exact_roots }, true)?);
+    let setup = args.run.setup(&BeamArgs { variant: 1, gamma: None, exact_roots: args.exact_roots }, false)?;
+    print_table(&results, &setup);
     let csv_path = args.out.out.join("variants.csv");
     write_csv(&results, &csv_path)?;
     let png_path = args.out.out.join("variants.png");
-    plot_all(&results, &png_path)?;
+    plot_all(&results, load_name(&setup), &png_path)?;
     println!("wrote {}\nwrote {}", csv_path.display(), png_path.display());
     Ok(())
 }
@@ -78,14 +79,26 @@ fn dominant_mode(trace: &Trace) -> Option<usize> {
     Some(if strength(*f1) >= strength(*f2) { 1 } else { 2 })
 }
 
+/// The load the variants run under: eq. (2) unless --loads turned it off (`RunArgs::rotor_load`).
+fn load_name(setup: &Setup) -> &'static str {
+    let file = setup.params.iter().any(|(name, _)| name == "loads.file");
+    match (setup.rotor, file) {
+        (true, false) => "paper rotor load",
+        (true, true) => "paper rotor load and the load file",
+        (false, _) => "the load file",
+    }
+}
+
 fn seconds(s: Option<f64>) -> String {
     s.map_or("—".into(), |s| format!("{s:.3}"))
 }
 
 fn print_table(results: &[VariantRun], setup: &Setup) {
     println!(
-        "Tip response of the seven variants through TailBoom.fmu ({} s each, step {:.3e} s, paper rotor load):",
-        setup.duration, setup.step
+        "Tip response of the seven variants through TailBoom.fmu ({} s each, step {:.3e} s, {}):",
+        setup.duration,
+        setup.step,
+        load_name(setup)
     );
     println!("  amplitude = half the peak-to-peak tip deflection; mode = S1 or S2, whichever band (f_n ± 25 %)");
     println!("  carries more of the tip motion; depth = modulation depth of that band's envelope; beat = its long");
@@ -145,10 +158,10 @@ fn write_csv(results: &[VariantRun], path: &std::path::Path) -> Result<()> {
 }
 
 /// Fig. 14 style: one small panel of tip deflection [mm] per variant.
-fn plot_all(results: &[VariantRun], path: &std::path::Path) -> Result<()> {
+fn plot_all(results: &[VariantRun], load: &str, path: &std::path::Path) -> Result<()> {
     let root = plot::canvas(path, (1600, 1500))?;
     let root = root
-        .titled("Tip deflection of the seven Table 3 variants (TailBoom.fmu, paper rotor load)", ("sans-serif", 28))
+        .titled(&format!("Tip deflection of the seven Table 3 variants (TailBoom.fmu, {load})"), ("sans-serif", 28))
         .map_err(|e| anyhow::anyhow!("{e}"))?;
     let cells = root.split_evenly((4, 2));
     for (r, cell) in results.iter().zip(&cells) {

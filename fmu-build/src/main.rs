@@ -10,8 +10,10 @@
 //! Each `--modes FILE.json --name NAME` packs TailBoom with its boom from a
 //! modal model file (docs/modes-file.md) the same way: the file goes into
 //! resources/ under its base name, and `modes.file` starts at it. Each
-//! `--loads FILE.csv --name NAME` packs TailBoom under a periodic load file
-//! (docs/loads-file.md) alike: `loads.file` starts at it.
+//! `--loads FILE.csv [--period revolution|blade-passage] --name NAME` packs
+//! TailBoom under a periodic load file (docs/loads-file.md) alike:
+//! `loads.file` starts at it (and `loads.period` at the period given).
+//! `--modes F --loads G --name NAME` packs one variant with both files.
 
 use anyhow::{bail, Context, Result};
 use object::{Object, ObjectSymbol};
@@ -20,6 +22,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use tailboom::fmi::defaults::{self, Defaults};
 use tailboom::fmi::model::{Model, MODELS};
+use tailboom::fmi::packed::Packed;
+use tailboom::loads::table::Period;
 
 /// Every function of FMI 3.0 (fmi3Functions.h), whitespace-separated.
 const REQUIRED3: &str = "
@@ -106,8 +110,7 @@ fn main() -> Result<()> {
     }
     let args: Vec<String> = std::env::args().collect();
     let mut variants = variants(&args)?;
-    variants.extend(modes_variants(&args)?);
-    variants.extend(loads_variants(&args)?);
+    variants.extend(file_variants(&args)?);
     for (k, variant) in variants.iter().enumerate() {
         if variants[..k].iter().any(|v| v.model.name == variant.model.name) {
             bail!("two variants are named {}: each needs a name of its own", variant.model.name);
@@ -145,45 +148,80 @@ fn variants(args: &[String]) -> Result<Vec<Variant>> {
     files.map(read).collect()
 }
 
-/// The variants the `--modes FILE --name NAME` pairs describe: the modal
-/// model file, checked as an instance checks it, and the defaults that name it.
-fn modes_variants(args: &[String]) -> Result<Vec<Variant>> {
-    file_variants(args, ("--modes", "modal model file", "FILE.json"), Defaults::of_modes_file)
+/// The flags a packed variant's files take, each once before its `--name NAME`.
+const FILE_FLAGS: [&str; 3] = ["--modes", "--loads", "--period"];
+const USAGE: &str = "--modes FILE.json and/or --loads FILE.csv [--period revolution|blade-passage], then --name NAME";
+
+/// The variants of TailBoom the runs of `--modes FILE` (a modal model
+/// file, docs/modes-file.md), `--loads FILE` (a periodic load file,
+/// docs/loads-file.md) and `--period P` (its rows' period, loads.period)
+/// describe, each run ended by `--name NAME`: the files in resources/ under
+/// their base names, checked as an instance checks them, beside the defaults that name them.
+fn file_variants(args: &[String]) -> Result<Vec<Variant>> {
+    let (mut variants, mut run) = (Vec::new(), Vec::<(&str, &str)>::new());
+    let mut k = 0;
+    while k < args.len() {
+        let flag = args[k].as_str();
+        if flag != "--name" && !FILE_FLAGS.contains(&flag) {
+            k += 1;
+            continue;
+        }
+        let Some(value) = args.get(k + 1) else { bail!("{flag} needs a value: {USAGE}") };
+        if flag == "--name" {
+            variants.push(file_variant(&run, value)?);
+            run.clear();
+        } else if run.iter().any(|(f, _)| *f == flag) {
+            bail!("{flag} twice before a --name: one of each a variant ({USAGE})");
+        } else {
+            run.push((flag, value));
+        }
+        k += 2;
+    }
+    if !run.is_empty() {
+        bail!("give each variant a name: {USAGE}");
+    }
+    Ok(variants)
 }
 
-/// The variants the `--loads FILE --name NAME` pairs describe: the periodic
-/// load file (docs/loads-file.md), checked as an instance checks it on the
-/// default boom, and the defaults that name it.
-fn loads_variants(args: &[String]) -> Result<Vec<Variant>> {
-    file_variants(args, ("--loads", "load file", "FILE.csv"), Defaults::of_loads_file)
-}
-
-/// The variants of each `FLAG FILE --name NAME` pair: the file in resources/
-/// under its base name, beside the defaults `make` writes for it.
-fn file_variants(
-    args: &[String],
-    (flag, what, example): (&str, &str, &str),
-    make: impl Fn(&str, &str, &str) -> Result<Defaults, String>,
-) -> Result<Vec<Variant>> {
-    let mut variants = Vec::new();
-    for (k, _) in args.iter().enumerate().filter(|(_, a)| *a == flag) {
-        let (file, name) = match &args[k + 1..] {
-            [file, name_flag, name, ..] if name_flag == "--name" => (PathBuf::from(file), name),
-            _ => bail!("give each {what} a name: {flag} {example} --name NAME"),
-        };
+/// The variant named `name` of one run of file flags.
+fn file_variant(run: &[(&str, &str)], name: &str) -> Result<Variant> {
+    let value = |flag: &str| run.iter().find(|(f, _)| *f == flag).map(|(_, v)| *v);
+    let read = |flag: &str| -> Result<Option<(PathBuf, String, String)>> {
+        let Some(file) = value(flag).map(PathBuf::from) else { return Ok(None) };
         let base = file.file_name().and_then(|n| n.to_str()).with_context(|| format!("{flag} FILE: a file name"))?;
         let base = base.to_string();
         if base == defaults::FILE {
-            bail!("{flag} {}: the FMU's resources hold its {} already: rename the file", file.display(), base);
+            bail!("{flag} {}: the FMU's resources hold its {base} already: rename the file", file.display());
         }
         let text = std::fs::read_to_string(&file).with_context(|| format!("reading {}", file.display()))?;
-        let made = make(name, &base, &text).and_then(|d| Ok((d.variant()?, d)));
-        let (model, made) = made.map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
-        let json = serde_json::to_string_pretty(&made)? + "\n";
-        let resources = vec![(defaults::FILE.into(), json.into_bytes()), (base, text.into_bytes())];
-        variants.push(Variant { model, resources });
+        Ok(Some((file, base, text)))
+    };
+    let (modes, loads) = (read("--modes")?, read("--loads")?);
+    if modes.is_none() && loads.is_none() {
+        bail!("--name {name}: of which file? {USAGE}");
     }
-    Ok(variants)
+    if let (Some((a, base, _)), Some((b, same, _))) = (&modes, &loads) {
+        if base == same {
+            bail!("--modes {} and --loads {}: one name in resources/, {base}: rename one", a.display(), b.display());
+        }
+    }
+    let period = match value("--period") {
+        None => None,
+        Some(_) if loads.is_none() => bail!("--period goes with --loads FILE.csv: {USAGE}"),
+        Some(p) => Some(Period::from_slug(p).with_context(|| format!("--period {p}: revolution or blade-passage"))?),
+    };
+    let files = [&modes, &loads].into_iter().flatten();
+    let at = files.clone().map(|(file, ..)| file.display().to_string()).collect::<Vec<_>>().join(" and ");
+    fn pair(f: &Option<(PathBuf, String, String)>) -> Option<(&str, &str)> {
+        f.as_ref().map(|(_, base, text)| (base.as_str(), text.as_str()))
+    }
+    let packed = Packed { modes: pair(&modes), loads: pair(&loads), period };
+    let made = Defaults::of_files(name, &packed).and_then(|d| Ok((d.variant()?, d)));
+    let (model, made) = made.map_err(|e| anyhow::anyhow!("{at}: {e}"))?;
+    let json = serde_json::to_string_pretty(&made)? + "\n";
+    let mut resources = vec![(defaults::FILE.to_string(), json.into_bytes())];
+    resources.extend(files.map(|(_, base, text)| (base.clone(), text.clone().into_bytes())));
+    Ok(Variant { model, resources })
 }
 
 /// Where a model's description is committed, relative to the workspace.

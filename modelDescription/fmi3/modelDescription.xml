@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TailBoom" instantiationToken="{6d817b4d-71d6-502f-1d3b-0832df538b70}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli beam in vertical and lateral bending and in torsion (Batrakov et al. 2017, with taper, concentrated masses, a flexible root and a moving fuselage), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TailBoom" instantiationToken="{f0149a28-3f97-d14c-bbfd-1519c82fab3a}" description="Helicopter tail-boom vibrations: modal Euler-Bernoulli beam in vertical and lateral bending and in torsion (Batrakov et al. 2017, with taper, concentrated masses, a flexible root and a moving fuselage), exact modal integration" version="0.1.0" generationTool="tailboom 0.1.0 (Rust)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="TailBoom" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="TailBoom" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="2" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -318,6 +318,7 @@
     </String>
     <Float64 name="loads.scale" valueReference="439" description="Every value of loads.file times this (a CFD run moved to another dynamic pressure: q_inf new / q_inf of the run)" causality="parameter" variability="fixed" initial="exact" start="1"/>
     <Int32 name="loads.harmonics" valueReference="440" description="Harmonics of loads.file kept: the mean and the first K of its period; 0: every one the table resolves" causality="parameter" variability="fixed" initial="exact" min="0" max="2147483647" start="0"/>
+    <Int32 name="loads.period" valueReference="441" description="What the rows of loads.file cover: 0 as the file&apos;s header line `# period = ...` says (it must then have one), 1 one revolution of the main rotor (azimuth over 360 deg), 2 one blade passage (over 360/rotor.N deg); a header naming another period is refused" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="47" dependencies="54"/>

@@ -4,13 +4,11 @@
 //! description those start values give, so the variant has its own GUID
 //! (FMI 3.0: instantiation token); at instantiation the library reads the
 //! file back from the resource location and recognises the variant by it.
-//! `fmu-build --modes FILE --name NAME` makes such a file for a modal model
-//! file, which the FMU then carries beside it.
+//! `fmu-build --modes FILE --loads FILE --name NAME` makes such a file for a
+//! modal model file and a load file (`packed.rs`), which the FMU then carries beside it.
 
 use super::model::{Model, MODELS, TAIL_BOOM};
-use super::modes_file;
-use super::variables::{Kind, Value, LOADS_FILE, MODES_FILE};
-use crate::physics::boom::{Boom, BoomConfig};
+use super::variables::{Kind, Value};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -73,57 +71,20 @@ impl Defaults {
 }
 
 impl Defaults {
-    /// A variant of TailBoom under the periodic load file `file_name` holds
-    /// (`text`), named `name`: `loads.file` starts at the file, which the
-    /// FMU carries in its resources under that name; the description names
-    /// the file and its digest. The file is checked as an instance checks
-    /// it, on the default boom.
-    pub fn of_loads_file(name: &str, file_name: &str, text: &str) -> Result<Defaults, String> {
-        use sha2::Digest;
-        let table = super::loads_file::parse(file_name, text)?;
-        let mut config = BoomConfig::default();
-        config.loads.table = Some(table.clone());
-        Boom::new(config).map_err(|e| format!("{}: {}", super::loads_file::quoted(file_name), e.reason))?;
-        let digest = sha2::Sha256::digest(text.as_bytes());
-        let start = BTreeMap::from([(LOADS_FILE.to_string(), serde_json::Value::String(file_name.into()))]);
-        Ok(Defaults {
+    /// Defaults of a variant of TailBoom named `name`, described so, with `start` values.
+    pub(super) fn of_tail_boom(
+        name: &str,
+        description: String,
+        start: BTreeMap<String, serde_json::Value>,
+    ) -> Defaults {
+        Defaults {
             format: FORMAT.into(),
             version: VERSION,
             model: TAIL_BOOM.identifier.into(),
             name: name.into(),
-            description: format!(
-                "TailBoom under the periodic load file {file_name} ({} azimuths, {} stations, sha256 {})",
-                table.azimuths,
-                table.stations.len(),
-                crate::physics::model_file::short_hex(&digest.into())
-            ),
+            description,
             start,
-        })
-    }
-
-    /// A variant of TailBoom whose boom is the modal model file `file_name`
-    /// holds (`text`), named `name`: `modes.file` starts at the file, which
-    /// the FMU carries in its resources under that name. The description
-    /// names the model and its digest, so another file's variant has another
-    /// GUID. The file is checked as an instance checks it.
-    pub fn of_modes_file(name: &str, file_name: &str, text: &str) -> Result<Defaults, String> {
-        let model = modes_file::parse(file_name, text)?;
-        let gauges = BoomConfig::default_gauges(model.file.length);
-        let config = BoomConfig { model: Some(model.clone()), gauges, ..BoomConfig::default() };
-        Boom::new(config).map_err(|e| format!("{}: {e}", modes_file::quoted(file_name)))?;
-        let f = &model.file;
-        let mut start = BTreeMap::from([(MODES_FILE.to_string(), serde_json::Value::String(file_name.into()))]);
-        for (k, x) in gauges.iter().enumerate() {
-            start.insert(format!("gauge[{}].x", k + 1), (*x).into());
         }
-        Ok(Defaults {
-            format: FORMAT.into(),
-            version: VERSION,
-            model: TAIL_BOOM.identifier.into(),
-            name: name.into(),
-            description: format!("TailBoom of {}: {} (model sha256 {})", f.name, f.source, model.short_digest()),
-            start,
-        })
     }
 }
 

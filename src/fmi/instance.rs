@@ -18,7 +18,7 @@ pub use super::calls::Phase;
 pub use super::refusal::{refuse, Outcome, Refusal, Status};
 use super::snapshot::Snapshot;
 use super::variables::{Kind, Role, Value, Variable, LOADS_FILE};
-use crate::loads::table::Table;
+use crate::loads::table::Samples;
 use crate::physics::boom::{BoomConfig, MAX_MODES};
 use crate::physics::load::{Components, Loads};
 use crate::physics::model_file::Model as ModalModel;
@@ -73,9 +73,9 @@ pub struct Instance {
     /// instantiation for a reset to return to.
     file: Option<Arc<ModalModel>>,
     start_file: Option<Arc<ModalModel>>,
-    /// The periodic load table `loads.file` names, read and checked, and the one its start value names.
-    load_file: Option<Arc<Table>>,
-    start_load_file: Option<Arc<Table>>,
+    /// The periodic load file `loads.file` names, read and checked, and the one its start value names.
+    load_file: Option<Arc<Samples>>,
+    start_load_file: Option<Arc<Samples>>,
     /// By value reference: whether the master set the variable since
     /// instantiation or reset (a structure parameter set beside a modal
     /// model file draws a warning).
@@ -391,10 +391,10 @@ pub(super) fn param_refusal(e: crate::error::ParamError) -> Refusal {
 }
 
 /// A modal model file and a load file, each read and checked (None: none).
-pub(super) type Files<'a> = (Option<&'a Arc<ModalModel>>, Option<&'a Arc<Table>>);
+pub(super) type Files<'a> = (Option<&'a Arc<ModalModel>>, Option<&'a Arc<Samples>>);
 
 /// The boom configuration the parameter values and the files describe.
-pub(super) fn config(model: &Model, values: &[Option<Value>], (file, table): Files) -> Outcome<BoomConfig> {
+pub(super) fn config(model: &Model, values: &[Option<Value>], (file, loads): Files) -> Outcome<BoomConfig> {
     let mut config = (model.base)();
     for var in model.table() {
         if let (Role::Parameter { apply, .. }, Some(value)) = (var.role, &values[var.vr as usize]) {
@@ -402,7 +402,7 @@ pub(super) fn config(model: &Model, values: &[Option<Value>], (file, table): Fil
         }
     }
     config.model = file.cloned();
-    config.loads.table = table.cloned();
+    config.loads.file = loads.cloned();
     Ok(config)
 }
 

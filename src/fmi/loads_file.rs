@@ -4,13 +4,13 @@
 //! file and, for a bad file, the line and its value.
 
 use super::modes_file::locate_as;
-use crate::loads::table::{Table, MAX_BYTES};
+use crate::loads::table::{Samples, MAX_BYTES};
 use std::path::Path;
 use std::sync::Arc;
 
-/// The table in the file `name` names: looked up in `resources` first (a
+/// The samples in the file `name` names: looked up in `resources` first (a
 /// relative name: a packed FMU carries its file there), then as a path.
-pub fn read(name: &str, resources: Option<&Path>) -> Result<Arc<Table>, String> {
+pub fn read(name: &str, resources: Option<&Path>) -> Result<Arc<Samples>, String> {
     let path = locate_as(&quoted(name), name, resources)?;
     let at = || format!("{}: {}", quoted(name), path.display());
     let meta = std::fs::metadata(&path).map_err(|e| format!("{}: {e}", at()))?;
@@ -24,9 +24,10 @@ pub fn read(name: &str, resources: Option<&Path>) -> Result<Arc<Table>, String> 
     parse(name, &text)
 }
 
-/// The table in `text`, the file `name`'s, checked.
-pub fn parse(name: &str, text: &str) -> Result<Arc<Table>, String> {
-    Table::parse(text).map(Arc::new).map_err(|e| format!("{}: {e}", quoted(name)))
+/// The samples in `text`, the file `name`'s, checked (whole if its header
+/// names its period; else their period is checked once `loads.period` is known).
+pub fn parse(name: &str, text: &str) -> Result<Arc<Samples>, String> {
+    Samples::parse(text).map(Arc::new).map_err(|e| format!("{}: {e}", quoted(name)))
 }
 
 /// `loads.file "name"`, as every message names the file.

@@ -11,6 +11,7 @@ pub mod instance;
 pub mod loads_file;
 pub mod model;
 pub mod modes_file;
+pub mod packed;
 pub mod readout;
 pub mod refusal;
 pub mod snapshot;

@@ -16,6 +16,7 @@
 //! A periodic load file of the user's own (docs/loads-file.md), beside the wake
 //! (its azimuth is eq. (2)'s blade-passage angle over N, not the frame's above):
 //! - `table`: the file, parsed and checked;
+//! - `period`: the period its table covers, its header's or `loads.period`'s, and the grid closed on it;
 //! - `fourier`: its harmonics per station and axis, with the fit's residual;
 //! - `distribution`: a load linear between stations, on the modes and summed;
 //! - `drive`: eq. (2) and the tail rotor on a family, spread like the held inputs;
@@ -28,6 +29,7 @@ pub mod file;
 pub mod fourier;
 pub mod helix;
 pub mod inflow;
+pub mod period;
 pub mod periodic;
 pub mod pitt_peters;
 pub mod rotor;

@@ -1,18 +1,12 @@
 //! A periodic load file (`docs/loads-file.md`): one period of the boom's
 //! sectional loads, in long form, one row per (azimuth, station), as a CFD
-//! post-processor exports them. Parsed and checked here; every refusal
-//! names the line and the value.
+//! post-processor exports them. Parsed and checked here as [`Samples`];
+//! once its period is known (its header's, or `loads.period`'s:
+//! `period.rs`) a [`Table`]. Every refusal names the line and the value.
 
 use std::f64::consts::TAU;
 
-/// What one period of the table is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Period {
-    /// One turn of the main rotor: ψ over 2π.
-    Revolution,
-    /// One blade passage: ψ over 2π/N, the period of eq. (2).
-    BladePassage,
-}
+pub use super::period::Period;
 
 /// The axis a column loads, in the boom's axes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -66,6 +60,25 @@ pub struct Table {
     pub columns: Vec<Column>,
 }
 
+/// A load file's rows, parsed and checked but for the period they cover:
+/// the azimuths evenly spaced, every azimuth with the same stations.
+/// [`Samples::with_period`] checks that they close on one period and makes the [`Table`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Samples {
+    /// The period the file's `# period = …` line names, and that line (None: the file names none).
+    pub header_period: Option<(Period, usize)>,
+    /// Each azimuth: the line of its first row and ψ [rad]; a closing one at ψ₀ + period included.
+    pub(super) blocks: Vec<(usize, f64)>,
+    /// The azimuths' step [rad].
+    pub(super) step: f64,
+    pub(super) stations: Vec<f64>,
+    pub(super) station_lines: Vec<usize>,
+    /// The lines of the last azimuth's rows, which may close the period.
+    pub(super) last_lines: Vec<usize>,
+    /// The load columns at every azimuth, a closing one included.
+    pub(super) columns: Vec<Column>,
+}
+
 /// A refusal: the line (1-based, 0 for the file as a whole) and what is wrong there.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TableError {
@@ -82,7 +95,7 @@ impl std::fmt::Display for TableError {
     }
 }
 
-fn refuse<T>(line: usize, message: impl Into<String>) -> Result<T, TableError> {
+pub(super) fn refuse<T>(line: usize, message: impl Into<String>) -> Result<T, TableError> {
     Err(TableError { line, message: message.into() })
 }
 
@@ -98,10 +111,11 @@ enum Field {
 /// numbers is 60 MB): no name makes a reader read without end.
 pub const MAX_BYTES: u64 = 64 << 20;
 
-/// The table in the regular file at `path`, checked; the error names the
-/// path and, for a bad file, the line and the value. A directory, a device
-/// or a FIFO, or a file over [`MAX_BYTES`], is refused unread.
-pub fn read(path: &std::path::Path) -> Result<Table, String> {
+/// The table in the regular file at `path`, checked, its period `period`
+/// (None: as its header says); the error names the path and, for a bad
+/// file, the line and the value. A directory, a device or a FIFO, or a
+/// file over [`MAX_BYTES`], is refused unread.
+pub fn read(path: &std::path::Path, period: Option<Period>) -> Result<Table, String> {
     let at = path.display();
     let meta = std::fs::metadata(path).map_err(|e| format!("{at}: {e}"))?;
     if !meta.is_file() {
@@ -111,16 +125,17 @@ pub fn read(path: &std::path::Path) -> Result<Table, String> {
         return Err(format!("{at}: {} bytes, more than a load file holds ({MAX_BYTES})", meta.len()));
     }
     let text = std::fs::read_to_string(path).map_err(|e| format!("{at}: {e}"))?;
-    Table::parse(&text).map_err(|e| format!("{at}: {e}"))
+    Samples::parse(&text).and_then(|s| s.with_period(period)).map_err(|e| format!("{at}: {e}"))
 }
 
 /// The relative tolerance of an even azimuth grid, of its step: a CFD
 /// export prints six or more digits.
-const GRID_TOLERANCE: f64 = 1e-6;
+pub(super) const GRID_TOLERANCE: f64 = 1e-6;
 
-impl Table {
-    /// The table in `text`, checked.
-    pub fn parse(text: &str) -> Result<Table, TableError> {
+impl Samples {
+    /// The rows in `text`, checked; a file whose header names its period is
+    /// checked whole (its grid closes on that period).
+    pub fn parse(text: &str) -> Result<Samples, TableError> {
         let mut period = None;
         let mut header: Option<(usize, Vec<Field>)> = None;
         let mut rows: Vec<(usize, Vec<f64>)> = Vec::new();
@@ -131,7 +146,7 @@ impl Table {
             }
             if let Some(comment) = line.strip_prefix('#') {
                 if let Some(p) = key_value(n, comment)? {
-                    if period.replace(p).is_some() {
+                    if period.replace((p, n)).is_some() {
                         return refuse(n, "period given twice");
                     }
                 }
@@ -143,49 +158,19 @@ impl Table {
             }
         }
         let Some((header_line, fields)) = header else { return refuse(0, "no header line (azimuth, x, loads)") };
-        let Some(period) = period else {
-            return refuse(0, "no period: add a line `# period = revolution` or `# period = blade passage`");
-        };
-        Table::from_rows(period, header_line, &fields, rows)
-    }
-
-    /// The blade count a blade-passage table was written for, from its span.
-    pub fn blades(&self) -> Option<u32> {
-        (self.period == Period::BladePassage).then(|| (TAU / self.span).round() as u32)
-    }
-
-    /// Checks a blade-passage table against the rotor's blade count N.
-    pub fn check_blades(&self, blades: u32) -> Result<(), TableError> {
-        match self.blades() {
-            Some(n) if n != blades => refuse(
-                0,
-                format!(
-                    "a blade passage of {} deg is one of {n} blades, and rotor.N = {blades}",
-                    self.span.to_degrees()
-                ),
-            ),
-            _ => Ok(()),
+        let samples = Samples::from_rows(period, header_line, &fields, rows)?;
+        if let Some((period, _)) = samples.header_period {
+            samples.closing(period)?;
         }
-    }
-
-    /// Checks the stations against the boom's length L [m].
-    pub fn check_length(&self, length: f64) -> Result<(), TableError> {
-        // a station written to the digits of L may be a rounding past it
-        let slack = 1e-9 * length;
-        for (&x, &line) in self.stations.iter().zip(&self.station_lines) {
-            if !(x >= 0.0 && x <= length + slack) {
-                return refuse(line, format!("x = {x} m is outside the boom, [0, L = {length} m]"));
-            }
-        }
-        Ok(())
+        Ok(samples)
     }
 
     fn from_rows(
-        period: Period,
+        header_period: Option<(Period, usize)>,
         header_line: usize,
         fields: &[Field],
         rows: Vec<(usize, Vec<f64>)>,
-    ) -> Result<Table, TableError> {
+    ) -> Result<Samples, TableError> {
         let at = |f: fn(&Field) -> bool| fields.iter().position(f);
         let azimuth = at(|f| matches!(f, Field::Azimuth(_)));
         let station = at(|f| matches!(f, Field::Station(_)));
@@ -259,47 +244,60 @@ impl Table {
             let last = last.to_degrees();
             return refuse(*n, format!("azimuth {last} deg has {index} stations, not {}", stations.len()));
         }
-        let (first_azimuth, azimuths, span) = grid(period, &blocks)?;
-        let j = stations.len();
+        let step = even(&blocks)?;
+        let last_lines = rows[rows.len() - stations.len()..].iter().map(|(n, _)| *n).collect();
         let columns = loads
             .iter()
             .map(|&(i, axis, coefficient)| Column {
                 axis,
                 coefficient,
-                values: rows[..azimuths * j].iter().map(|(_, r)| r[i]).collect(),
+                values: rows.iter().map(|(_, r)| r[i]).collect(),
             })
             .collect();
-        let table = Table { period, first_azimuth, azimuths, span, stations, station_lines, columns };
-        if blocks.len() > azimuths {
-            table.check_closing(&rows[azimuths * j..], &loads)?;
-        }
-        Ok(table)
+        Ok(Samples { header_period, blocks, step, stations, station_lines, last_lines, columns })
+    }
+}
+
+impl Table {
+    /// The table in `text`, checked, its period as its header says.
+    pub fn parse(text: &str) -> Result<Table, TableError> {
+        Samples::parse(text)?.with_period(None)
     }
 
-    /// A closing azimuth (ψ₀ + period) repeats the first one's values.
-    fn check_closing(&self, rows: &[(usize, Vec<f64>)], loads: &[(usize, Axis, bool)]) -> Result<(), TableError> {
-        for (j, (n, row)) in rows.iter().enumerate() {
-            for (column, &(i, axis, c)) in self.columns.iter().zip(loads) {
-                let (first, scale) = (column.values[j], column.values.iter().fold(0.0_f64, |m, v| m.max(v.abs())));
-                if (row[i] - first).abs() > 1e-9 * scale {
-                    let name = if c { axis.names().1 } else { axis.names().0 };
-                    return refuse(
-                        *n,
-                        format!(
-                            "{name} = {} at the closing azimuth, {first} at the first: the period does not close",
-                            row[i]
-                        ),
-                    );
-                }
+    /// The blade count a blade-passage table was written for, from its span.
+    pub fn blades(&self) -> Option<u32> {
+        (self.period == Period::BladePassage).then(|| (TAU / self.span).round() as u32)
+    }
+
+    /// Checks a blade-passage table against the rotor's blade count N.
+    pub fn check_blades(&self, blades: u32) -> Result<(), TableError> {
+        match self.blades() {
+            Some(n) if n != blades => refuse(
+                0,
+                format!(
+                    "a blade passage of {} deg is one of {n} blades, and rotor.N = {blades}",
+                    self.span.to_degrees()
+                ),
+            ),
+            _ => Ok(()),
+        }
+    }
+
+    /// Checks the stations against the boom's length L [m].
+    pub fn check_length(&self, length: f64) -> Result<(), TableError> {
+        // a station written to the digits of L may be a rounding past it
+        let slack = 1e-9 * length;
+        for (&x, &line) in self.stations.iter().zip(&self.station_lines) {
+            if !(x >= 0.0 && x <= length + slack) {
+                return refuse(line, format!("x = {x} m is outside the boom, [0, L = {length} m]"));
             }
         }
         Ok(())
     }
 }
 
-/// The first azimuth and the count M of an even grid over one period, a
-/// closing block at ψ₀ + period allowed.
-fn grid(period: Period, blocks: &[(usize, f64)]) -> Result<(f64, usize, f64), TableError> {
+/// The step of evenly spaced azimuths, at least two.
+fn even(blocks: &[(usize, f64)]) -> Result<f64, TableError> {
     let psi0 = blocks[0].1;
     if blocks.len() < 2 {
         return refuse(blocks[0].0, "one azimuth: a period needs at least two");
@@ -318,48 +316,7 @@ fn grid(period: Period, blocks: &[(usize, f64)]) -> Result<(f64, usize, f64), Ta
             );
         }
     }
-    let span = |m: usize| m as f64 * step;
-    // The period in ψ is 2π or 2π/N: the file's grid tells N for a blade passage only through the span.
-    let whole = match period {
-        Period::Revolution => TAU,
-        Period::BladePassage => {
-            // Any whole fraction 2π/N, N = 1…16, that the grid covers.
-            let candidates = (1..=16).map(|n| TAU / n as f64);
-            let m = blocks.len();
-            let fits = |p: f64, count: usize| (span(count) - p).abs() <= GRID_TOLERANCE * step * count as f64;
-            match candidates.clone().find(|&p| fits(p, m) || fits(p, m - 1)) {
-                Some(p) => p,
-                None => {
-                    let (n, last) = blocks[m - 1];
-                    return refuse(
-                        n,
-                        format!(
-                            "azimuth = {} deg: the grid closes on no blade passage 360/N deg, N = 1…16",
-                            last.to_degrees()
-                        ),
-                    );
-                }
-            }
-        }
-    };
-    let m = blocks.len();
-    let closes = |count: usize| (span(count) - whole).abs() <= GRID_TOLERANCE * step * count as f64;
-    if closes(m) {
-        Ok((psi0, m, whole))
-    } else if closes(m - 1) {
-        Ok((psi0, m - 1, whole))
-    } else {
-        let (n, last) = blocks[m - 1];
-        let next = (psi0 + span(m)).to_degrees();
-        let why = format!(
-            "azimuth = {} deg: the grid of {m} azimuths, {} deg apart, ends at {next} deg, not at one period ({} deg) from {} deg: it is incomplete or does not close",
-            last.to_degrees(),
-            step.to_degrees(),
-            whole.to_degrees(),
-            psi0.to_degrees()
-        );
-        refuse(n, why)
-    }
+    Ok(step)
 }
 
 /// `# period = …`: Some(period); None for a plain comment.

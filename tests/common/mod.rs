@@ -7,6 +7,7 @@ pub mod children;
 pub mod cs;
 pub mod fmi3_api;
 pub mod fmi_api;
+pub mod loads_fmu;
 pub mod log_lines;
 pub mod modes_file;
 

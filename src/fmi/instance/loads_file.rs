@@ -8,13 +8,13 @@ use super::{refuse, Instance, Outcome, Status};
 use crate::fmi::loads_file;
 use crate::fmi::snapshot::Snapshot;
 use crate::fmi::variables::{Value, LOADS_FILE};
-use crate::loads::table::{Period, Table};
+use crate::loads::table::{Period, Samples};
 use crate::physics::boom::Boom;
 use std::sync::Arc;
 
 impl Instance {
-    /// The table the name `name` gives: None for "", no file.
-    pub(super) fn read_load_file(&self, name: &str) -> Outcome<Option<Arc<Table>>> {
+    /// The samples the file `name` holds: None for "", no file.
+    pub(super) fn read_load_file(&self, name: &str) -> Outcome<Option<Arc<Samples>>> {
         if name.is_empty() {
             return Ok(None);
         }
@@ -44,13 +44,17 @@ impl Instance {
     /// At initialization with a load file: what it holds, the harmonics
     /// kept, and per axis the residual of the fit at the samples, station by station.
     pub(super) fn report_load_file(&self, boom: &Boom) {
-        let (Some(table), Some(loads)) = (&self.load_file, &boom.loads) else { return };
+        let Some(loads) = &boom.loads else { return };
+        let table = &loads.table;
         let name = loads_file::quoted(&self.load_file_name(&self.values));
         let s = &loads.spectrum;
-        let period = match table.period {
+        let mut period = match table.period {
             Period::Revolution => "a revolution".to_string(),
             Period::BladePassage => format!("a blade passage of {} blades", table.blades().unwrap_or(0)),
         };
+        if let Some(p) = boom.config.loads.period {
+            period += &format!(" (loads.period = {})", p.code());
+        }
         let line = format!(
             "{name}: {} azimuths over {period}, {} stations on [{}, {}] m; {} of the {} harmonics it resolves kept, \
              scaled by loads.scale = {}",

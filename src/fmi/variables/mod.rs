@@ -613,7 +613,7 @@ use exchange::{model_exchange, single};
 pub use exchange::{plane_of_state, state_name, velocity};
 use flight::flight;
 use loads_file::loads_file;
-pub use loads_file::{LOADS_FILE, LOADS_HARMONICS, LOADS_SCALE};
+pub use loads_file::{LOADS_FILE, LOADS_HARMONICS, LOADS_PERIOD, LOADS_SCALE};
 use modes_file::modes_file;
 pub use modes_file::MODES_FILE;
 use paper::{calculated, enable_rotor, geometry_parameters, inputs, model_parameters, outputs, rotor_parameters};
