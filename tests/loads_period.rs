@@ -18,20 +18,25 @@ fn bare(text: &str) -> String {
     lines.join("\n") + "\n"
 }
 
-/// A blade passage of 4 blades (90 deg) at 8 azimuths and 3 stations, in c_z.
-fn passage() -> String {
-    let mut s = String::from("# period = blade passage\nazimuth [deg], x [m], c_z [1]\n");
+/// 8 azimuths `step` deg apart at 3 stations, in c_z, under the header line `period` (None: none):
+/// a blade passage of 4 blades (90 deg) at a step of 11.25 deg.
+fn eight_azimuths(period: Option<&str>, step: f64) -> String {
+    let mut s = period.map_or(String::new(), |p| format!("# period = {p}\n")) + "azimuth [deg], x [m], c_z [1]\n";
     for k in 0..8 {
         let theta = std::f64::consts::TAU * k as f64 / 8.0;
         for (j, x) in [0.0, 2.0, 4.0].iter().enumerate() {
             s += &format!(
                 "{}, {x}, {}\n",
-                11.25 * k as f64,
+                step * k as f64,
                 0.01 * (1.0 + j as f64) * (1.0 + theta.cos() + 0.3 * (2.0 * theta).sin())
             );
         }
     }
     s
+}
+
+fn passage() -> String {
+    eight_azimuths(Some("blade passage"), 11.25)
 }
 
 /// A run of `file` under `loads.period` = `period` (None: left at 0), set before or after the file.
@@ -72,11 +77,7 @@ fn a_file_without_its_period_line_runs_under_loads_period_as_with_it_to_the_bit(
     assert_eq!(run(&dir, "bp-bare", "passage-bare.csv", Some((2, false))), header, "loads.period = 2");
     assert_eq!(run(&dir, "bp-both", "passage.csv", Some((2, true))), header);
     // the same rows as one revolution are another load (a quarter of the frequency): the parameter acts
-    let mut revolution = bare(&passage());
-    for k in 0..8 {
-        revolution = revolution.replace(&format!("\n{}, ", 11.25 * k as f64), &format!("\n{}, ", 45.0 * k as f64));
-    }
-    write(&dir, "passage-as-revolution.csv", &revolution);
+    write(&dir, "passage-as-revolution.csv", &eight_azimuths(None, 45.0));
     assert_ne!(run(&dir, "bp-rev", "passage-as-revolution.csv", Some((1, false))), header);
 }
 

@@ -251,11 +251,11 @@ fn offsets_and_per_mode_damping_are_appended_parameters() {
     }
     let file = table().iter().position(|v| v.name == "modes.file").expect("modes.file");
     assert_eq!(first_new + 8 + count, file, "nothing between them and modes.file");
-    // after modes.file, the strip velocities of the release after it, then the load file's parameters
+    // after modes.file, the strip velocities of the release after it, then the load file's parameters, loads.period last
     let after: Vec<&str> = table()[file + 1..].iter().map(|v| v.name.as_str()).collect();
     let mut later: Vec<String> =
         ["w_dot", "v_dot"].iter().flat_map(|p| (1..=20).map(move |i| format!("{p}[{i}]"))).collect();
-    later.extend(["loads.file", "loads.scale", "loads.harmonics"].map(String::from));
+    later.extend(["loads.file", "loads.scale", "loads.harmonics", "loads.period"].map(String::from));
     assert_eq!(after, later);
     // FMI 3.0: the offsets scalars in metres, each family's damping one tunable array of 10.
     let xml3 = tailboom::fmi::model::TAIL_BOOM.description_xml3();
