@@ -118,7 +118,7 @@ fn without_a_period_or_with_a_grid_that_does_not_close_on_it_the_file_is_refused
     assert_eq!(fmu.set_file("bare.csv"), OK, "accepted when set: loads.period may still come");
     refused_at_exit(
         &fmu,
-        &["loads.file \"bare.csv\": no period: add a line `# period = revolution`", "set loads.period"],
+        &["loads.file \"bare.csv\": no period: add a line `# period = revolution`", "set loads.period", "it is 0"],
     );
     // three azimuths 90 deg apart are no revolution: the grid is checked once the period is known
     let open = "azimuth [deg], x [m], q_z [N/m]\n0, 0, 1\n90, 0, 2\n180, 0, 3\n";
@@ -127,7 +127,10 @@ fn without_a_period_or_with_a_grid_that_does_not_close_on_it_the_file_is_refused
     fmu.set_int("loads.period", 1);
     refused_at_exit(
         &fmu,
-        &["loads.file \"open.csv\": line 4: azimuth = 180 deg: the grid of 3 azimuths", "does not close"],
+        &[
+            "loads.file \"open.csv\": line 4: azimuth = 180 deg: the grid of 3 azimuths",
+            "does not close (the period loads.period = 1 gives)",
+        ],
     );
     // 36 azimuths over 360 deg as a blade passage: one of a single blade, not of rotor.N = 4
     assert_eq!(fmu.set_file("bare.csv"), OK);

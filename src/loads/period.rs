@@ -88,12 +88,18 @@ impl Samples {
                     0,
                     format!(
                         "no period: add a line `# period = revolution` or `# period = blade passage`, or set \
-                         {PARAMETER} (1 one revolution, 2 one blade passage)"
+                         {PARAMETER} (1 one revolution, 2 one blade passage; it is 0, as the header says)"
                     ),
                 )
             }
         };
-        let (azimuths, span) = self.closing(period)?;
+        // A grid that fails the period the parameter gave says so: the file alone may be right.
+        let (azimuths, span) = self.closing(period).map_err(|mut e| {
+            if let Some(p) = given {
+                e.message += &format!(" (the period {PARAMETER} = {} gives)", p.code());
+            }
+            e
+        })?;
         let j = self.stations.len();
         let columns = self.columns.iter().map(|c| Column {
             axis: c.axis,
