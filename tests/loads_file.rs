@@ -142,6 +142,22 @@ fn bad_tables_are_refused_with_line_and_value() {
 }
 
 #[test]
+fn a_refusal_quotes_at_most_60_characters_of_a_megabyte_cell_and_says_its_length() {
+    let long = "z".repeat(1 << 20);
+    let head = format!("# period = revolution\nazimuth [deg], x [m], {long} [N/m]\n");
+    let cut = format!("line 2: column \"{}\"… (1048582 bytes): no such column", &long[..60]);
+    assert!(refusal(&head).starts_with(&cut), "{}", &refusal(&head)[..200]);
+    let number = format!("{HEAD}0,0,1{long}\n");
+    assert_eq!(refusal(&number), format!("line 3: \"1{}\"… (1048577 bytes) is no number", &long[..59]));
+    let infinite = format!("{HEAD}0,0,1e{}\n", "9".repeat(1 << 20));
+    assert_eq!(refusal(&infinite), format!("line 3: q_z = 1e{}… (1048578 bytes): must be finite", &"9".repeat(58)));
+    let unit = format!("# period = revolution\nazimuth [deg], x [{long}], q_z [N/m]\n");
+    assert!(refusal(&unit).len() < 300, "{}", &refusal(&unit)[..300]);
+    // a short value is quoted whole, as before
+    assert_eq!(refusal(&format!("{HEAD}0,0,abc\n")), "line 3: \"abc\" is no number");
+}
+
+#[test]
 fn stations_are_checked_against_the_boom_and_blades_against_the_rotor() {
     let t = Table::parse(&format!("{HEAD}0,0,1\n0,6.5,1\n180,0,1\n180,6.5,1\n")).unwrap();
     assert!(t.check_length(6.5).is_ok());

@@ -319,6 +319,30 @@ fn even(blocks: &[(usize, f64)]) -> Result<f64, TableError> {
     Ok(step)
 }
 
+/// The characters of a file's text a refusal quotes at most: a hostile
+/// file's one line may be megabytes long, and the refusal goes to a log.
+const SHOWN: usize = 60;
+
+/// `text` quoted for a refusal, its first [`SHOWN`] characters if longer.
+fn shown(text: &str) -> String {
+    let (head, rest) = cut(text);
+    format!("{head:?}{rest}")
+}
+
+/// `text` as [`shown`], unquoted.
+fn plain(text: &str) -> String {
+    let (head, rest) = cut(text);
+    format!("{head}{rest}")
+}
+
+/// `text`'s first [`SHOWN`] characters, and what says how long it was if longer.
+fn cut(text: &str) -> (&str, String) {
+    match text.char_indices().nth(SHOWN) {
+        None => (text, String::new()),
+        Some((end, _)) => (&text[..end], format!("… ({} bytes)", text.len())),
+    }
+}
+
 /// `# period = …`: Some(period); None for a plain comment.
 fn key_value(n: usize, comment: &str) -> Result<Option<Period>, TableError> {
     let Some((key, value)) = comment.split_once('=') else { return Ok(None) };
@@ -327,9 +351,9 @@ fn key_value(n: usize, comment: &str) -> Result<Option<Period>, TableError> {
         "period" => match value {
             "revolution" => Ok(Some(Period::Revolution)),
             "blade passage" => Ok(Some(Period::BladePassage)),
-            _ => refuse(n, format!("period = {value:?}: must be \"revolution\" or \"blade passage\"")),
+            _ => refuse(n, format!("period = {}: must be \"revolution\" or \"blade passage\"", shown(value))),
         },
-        _ => refuse(n, format!("{key} = {value:?}: no such key (only period)")),
+        _ => refuse(n, format!("{} = {}: no such key (only period)", plain(key), shown(value))),
     }
 }
 
@@ -338,11 +362,11 @@ fn parse_header(n: usize, line: &str) -> Result<Vec<Field>, TableError> {
     for cell in line.split(',') {
         let cell = cell.trim().trim_matches('"');
         let Some((name, rest)) = cell.split_once('[') else {
-            return refuse(n, format!("column {cell:?} has no unit: write it `name [unit]`"));
+            return refuse(n, format!("column {} has no unit: write it `name [unit]`", shown(cell)));
         };
         let (name, unit) = (name.trim(), rest.trim_end().strip_suffix(']').unwrap_or(rest).trim());
-        let field =
-            field(name, unit).map_err(|why| TableError { line: n, message: format!("column {cell:?}: {why}") })?;
+        let field = field(name, unit)
+            .map_err(|why| TableError { line: n, message: format!("column {}: {why}", shown(cell)) })?;
         let same = |f: &Field| {
             std::mem::discriminant(f) == std::mem::discriminant(&field)
                 && match (f, &field) {
@@ -351,7 +375,7 @@ fn parse_header(n: usize, line: &str) -> Result<Vec<Field>, TableError> {
                 }
         };
         if fields.iter().any(same) {
-            return refuse(n, format!("column {cell:?}: its quantity is given twice"));
+            return refuse(n, format!("column {}: its quantity is given twice", shown(cell)));
         }
         fields.push(field);
     }
@@ -360,7 +384,7 @@ fn parse_header(n: usize, line: &str) -> Result<Vec<Field>, TableError> {
 
 /// The field `name [unit]` names, or why not.
 fn field(name: &str, unit: &str) -> Result<Field, String> {
-    let unknown = |units: &str| Err(format!("unit [{unit}] is not {units}"));
+    let unknown = |units: &str| Err(format!("unit [{}] is not {units}", plain(unit)));
     match name {
         "azimuth" | "psi" => match unit {
             "deg" => Ok(Field::Azimuth(TAU / 360.0)),
@@ -402,9 +426,9 @@ fn parse_row(n: usize, line: &str, fields: &[Field]) -> Result<Vec<f64>, TableEr
         .zip(fields)
         .map(|(cell, f)| {
             let value: f64 =
-                cell.parse().map_err(|_| TableError { line: n, message: format!("{cell:?} is no number") })?;
+                cell.parse().map_err(|_| TableError { line: n, message: format!("{} is no number", shown(cell)) })?;
             if !value.is_finite() {
-                return refuse(n, format!("{} = {cell}: must be finite", field_name(f)));
+                return refuse(n, format!("{} = {}: must be finite", field_name(f), plain(cell)));
             }
             Ok(match f {
                 Field::Azimuth(k) | Field::Station(k) | Field::Load(_, _, k) => value * k,
