@@ -49,11 +49,14 @@ pub struct CampbellArgs {
     #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
     gamma_max: f64,
     /// A periodic load file (docs/loads-file.md): mark the orders it contains (harmonics above 1e-6 of its
-    /// largest) instead of 1/rev, N/rev and 2N/rev
+    /// largest); it turns the built-in rotor load's, eq. (2)'s, 1/rev, N/rev and 2N/rev off unless --rotor
     #[arg(long, value_name = "CSV")]
     loads: Option<std::path::PathBuf>,
     #[command(flatten)]
     period: crate::loads::PeriodArgs,
+    /// Keep the built-in rotor load's orders, eq. (2)'s, beside the load file's
+    #[arg(long)]
+    rotor: bool,
     /// The real boom's parameters, e.g. --set taper=true --set mass[1].m=30
     #[command(flatten)]
     params: ParamArgs,
@@ -146,20 +149,28 @@ fn file_orders(path: &std::path::Path, period: &crate::loads::PeriodArgs, blades
     Ok(orders)
 }
 
+/// The built-in rotor load's orders for `n` blades: 1/rev, N/rev and 2N/rev.
+fn rotor_orders(n: u32) -> [Order; 3] {
+    [
+        Order { multiple: 1.0, name: "1/rev".into(), color: RGBColor(40, 40, 40) },
+        Order { multiple: f64::from(n), name: format!("N/rev ({n}/rev)"), color: PALETTE[4] },
+        Order { multiple: f64::from(2 * n), name: format!("2N/rev ({}/rev)", 2 * n), color: PALETTE[5] },
+    ]
+}
+
 pub fn run(args: &CampbellArgs) -> Result<()> {
     if !(1..=MAX_MODES).contains(&args.modes) {
         bail!("--modes {}: 1…{MAX_MODES}", args.modes);
     }
     let n = args.blades;
     args.period.parameter(args.loads.as_deref())?;
-    let orders = match &args.loads {
+    let mut orders = match &args.loads {
         Some(path) => file_orders(path, &args.period, n)?,
-        None => vec![
-            Order { multiple: 1.0, name: "1/rev".into(), color: RGBColor(40, 40, 40) },
-            Order { multiple: f64::from(n), name: format!("N/rev ({n}/rev)"), color: PALETTE[4] },
-            Order { multiple: f64::from(2 * n), name: format!("2N/rev ({}/rev)", 2 * n), color: PALETTE[5] },
-        ],
+        None => Vec::new(),
     };
+    if crate::loads::builtin_rotor_load(args.rotor, args.loads.is_some()) {
+        orders.extend(rotor_orders(n));
+    }
     let base = configured(&args.beam, &args.params.resolve()?)?;
     let boom = Boom::new(BoomConfig { modes: MAX_MODES, torsion_modes: MAX_MODES, ..base.clone() })
         .map_err(|e| anyhow!("{e}"))?;
@@ -192,6 +203,7 @@ pub fn run(args: &CampbellArgs) -> Result<()> {
         (None, Versus::Gamma) => format!("{boom}rotor {} Hz, {}", args.rotor_f, roots_name(roots)),
     };
     println!("Campbell diagram, {setting}: crossings k·f_rotor = f_n (bisection)");
+    println!("  orders: {}", orders.iter().map(|o| o.name.as_str()).collect::<Vec<_>>().join(", "));
     let mut markers = Vec::new();
     for o in &orders {
         for curve in &curves {

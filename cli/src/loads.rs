@@ -40,6 +40,14 @@ impl PeriodArgs {
     }
 }
 
+/// Whether the built-in rotor load, eq. (2), acts: a load of the user's own (`own`: a load file, or
+/// simulate's --load or --random) turns it off, so that the user's load is not doubled by the paper's
+/// fit of the same rotor, unless `rotor` (--rotor) keeps it on. The one rule of simulate, sweep and
+/// campbell.
+pub fn builtin_rotor_load(rotor: bool, own: bool) -> bool {
+    rotor || !own
+}
+
 #[derive(Args, Debug)]
 pub struct LoadsArgs {
     /// The periodic load file (docs/loads-file.md)

@@ -118,11 +118,10 @@ pub enum Start {
 }
 
 impl RunArgs {
-    /// Whether the built-in rotor load, eq. (2), runs: a load of the user's own (--loads, or `own`:
-    /// simulate's --load or --random) turns it off, unless --rotor keeps it on. The one rule of every
-    /// command that runs the FMU.
+    /// Whether the built-in rotor load, eq. (2), runs beside --loads and `own` (simulate's --load or
+    /// --random): [`crate::loads::builtin_rotor_load`].
     pub fn rotor_load(&self, own: bool) -> bool {
-        self.rotor || !(own || self.loads.is_some())
+        crate::loads::builtin_rotor_load(self.rotor, own || self.loads.is_some())
     }
 
     /// The run these options describe, `own` telling whether a load of the user's own beside --loads
