@@ -4,7 +4,9 @@ mean alone) holds the boom in its static equilibrium from a static start
 planes, given per length or as the paper's coefficient; and hostile files
 (one over the size limit, a NaN, binary garbage), each probed in a child
 process so that a crash would show as the child's death, are refused with
-fmi2Error and one line naming the file, and the instance goes on."""
+fmi2Error and one line naming the file, and the instance goes on; and in
+FMI 3.0, loads.period gives a file without its period line the period the
+line gives, and a bare file without it, or a disagreeing one, is refused."""
 import json
 import pathlib
 import random
@@ -185,3 +187,44 @@ def test_the_nan_refusal_leaves_the_file_before_in_place(fmu, tmp_path):
     (moment,) = inst.get("root.M")
     assert abs(moment - 100.0 * length**2 / 2) <= 1e-9 * 100.0 * length**2 / 2, moment
     inst.fmu.freeInstance()
+
+
+def fmi3_run(fmu3, name, file, period=None):
+    """An FMI 3.0 Co-Simulation run of `file` under loads.period = `period` (None: left at 0): tip.w, tip.v per step,
+    or None when ExitInitializationMode is refused."""
+    from fmpy.fmi3 import FMU3Slave
+
+    md = read_model_description(fmu3)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    inst = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmu3), modelIdentifier="TailBoom", instanceName=name)
+    inst.instantiate()
+    inst.enterInitializationMode(startTime=0.0)
+    inst.setString([vr["loads.file"]], [str(file)])
+    if period is not None:
+        inst.setInt32([vr["loads.period"]], [period])
+    inst.setInt32([vr["initialState"]], [3])
+    try:
+        inst.exitInitializationMode()
+    except FMICallException:
+        inst.freeInstance()
+        return None
+    h, out = 1e-3, []
+    for k in range(200):
+        inst.doStep(k * h, h)
+        out.append(tuple(inst.getFloat64([vr["tip.w"], vr["tip.v"]])))
+    inst.freeInstance()
+    return out
+
+
+def test_fmi3_loads_period_gives_a_bare_file_its_period_as_its_header_line_does(fmu, tmp_path):
+    fmu3 = str(pathlib.Path(fmu).parent / "fmi3" / "TailBoom.fmu")
+    wake = (HERE.parents[1] / "tests" / "data" / "loads" / "wake_lag.csv").read_text()
+    bare = tmp_path / "bare.csv"
+    bare.write_text("".join(l for l in wake.splitlines(keepends=True) if not l.startswith("# period")))
+    with_line = tmp_path / "wake.csv"
+    with_line.write_text(wake)
+    want = fmi3_run(fmu3, "header", with_line)
+    assert want is not None and any(v != 0.0 for v in want[-1]), want and want[-1]
+    assert fmi3_run(fmu3, "parameter", bare, period=1) == want, "loads.period = 1 is the header's revolution"
+    assert fmi3_run(fmu3, "no-period", bare) is None, "a bare file under loads.period = 0 is refused"
+    assert fmi3_run(fmu3, "disagree", with_line, period=2) is None, "a header and a parameter that disagree"
