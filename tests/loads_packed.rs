@@ -1,8 +1,8 @@
 //! The packed load-file variants of `fmu-build` loaded by the `fmi` crate,
 //! a real importer: `--loads FILE [--period P] --name NAME` runs as the
 //! default TailBoom.fmu with `loads.file` (and `loads.period`) set to the
-//! same file, to the bit; `--modes M --loads F --name NAME` carries both
-//! files and runs as the default FMU with both set; a bad combination of
+//! same file, to the bit; `--modes M --loads F --period P --name NAME`
+//! carries both files and runs as the default FMU with the three set; a bad combination of
 //! flags is refused before anything is packed.
 
 mod common;
@@ -120,11 +120,12 @@ fn a_packed_loads_variant_runs_as_the_default_fmu_with_loads_file_set_to_the_bit
 }
 
 #[test]
-fn a_variant_with_a_modal_model_file_and_a_load_file_carries_both_and_runs_as_both_set() {
+fn a_variant_with_a_modal_model_file_a_load_file_and_its_period_carries_them_and_runs_as_them_set() {
     let dir = temp_dir("packed-both");
     let boom = write(&dir, "boom.json", &serde_json::to_string_pretty(&valid(1.0)).unwrap());
-    let wake = write(&dir, "wake.csv", WAKE);
-    let fmu = packed(&["--modes", boom.to_str().unwrap(), "--loads", wake.to_str().unwrap()], "BothTestBoom");
+    let wake = write(&dir, "wake.csv", &bare(WAKE));
+    let args = ["--modes", boom.to_str().unwrap(), "--loads", wake.to_str().unwrap(), "--period", "revolution"];
+    let fmu = packed(&args, "BothTestBoom");
     let variant = import(&fmu);
     let about = variant.model_description().description.as_deref().unwrap_or_default().to_string();
     assert!(about.starts_with("TailBoom of test boom: tests/common/modes_file.rs (model sha256 "), "{about}");
@@ -136,7 +137,7 @@ fn a_variant_with_a_modal_model_file_and_a_load_file_carries_both_and_runs_as_bo
     let mut inst = entered(&variant, "both", &Set::default());
     assert_eq!(string(&variant, &mut inst, "modes.file"), "boom.json");
     assert_eq!(string(&variant, &mut inst, "loads.file"), "wake.csv");
-    assert_eq!(integer(&variant, &mut inst, "loads.period"), 0, "no --period: as the header says");
+    assert_eq!(integer(&variant, &mut inst, "loads.period"), 1, "--period revolution");
     let mut f1 = [0.0];
     inst.get_real(&[vr(&variant, "f[1]")], &mut f1).unwrap();
     assert!((f1[0] - 7.8).abs() <= 1e-12 * 7.8, "the boom is the modal model file's: f[1] = {}", f1[0]);
@@ -144,9 +145,10 @@ fn a_variant_with_a_modal_model_file_and_a_load_file_carries_both_and_runs_as_bo
 
     let default = import(&common::packed_fmu());
     let path = |p: &Path| p.to_str().unwrap().to_string();
-    let set = Set { strings: vec![("modes.file", path(&boom)), ("loads.file", path(&wake))], ..Set::default() };
+    let period = vec![("loads.period", 1)];
+    let set = Set { strings: vec![("modes.file", path(&boom)), ("loads.file", path(&wake))], integers: period.clone() };
     assert_eq!(run(&default, entered(&default, "default-both", &set)), both_run, "both files set on the default FMU");
-    let loads_only = Set { strings: vec![("loads.file", path(&wake))], ..Set::default() };
+    let loads_only = Set { strings: vec![("loads.file", path(&wake))], integers: period };
     assert_ne!(run(&default, entered(&default, "loads-only", &loads_only)), both_run, "the modal model file acts");
 }
 
