@@ -18,6 +18,7 @@
 //! A periodic load file of the user's own (docs/loads-file.md), beside the wake
 //! (its azimuth is eq. (2)'s blade-passage angle over N, not the frame's above):
 //! - `table`: the file, parsed and checked;
+//! - `period`: the period its table covers, its header's or `loads.period`'s, and the grid closed on it;
 //! - `fourier`: its harmonics per station and axis, with the fit's residual;
 //! - `distribution`: a load linear between stations, on the modes and summed;
 //! - `file`: the load file as the boom's configuration holds it, made periodic loads on its families.
@@ -35,6 +36,7 @@ pub mod fourier;
 pub mod helix;
 pub mod inflow;
 pub mod main_rotor;
+pub mod period;
 pub mod periodic;
 pub mod pitt_peters;
 pub mod rotor;
