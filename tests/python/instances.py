@@ -66,3 +66,25 @@ def recorder():
     addLoggerProxy(byref(callbacks))  # formats the "%s" message natively (ctypes cannot read varargs)
     callbacks._keep = logger  # the Python function must outlive the instance
     return callbacks, lines
+
+
+class Slave:
+    """An fmpy FMI 2.0 Co-Simulation instance of TailBoom left in
+    initialization mode, logging every message into `lines` (see recorder)."""
+
+    def __init__(self, fmu, name):
+        md = read_model_description(fmu)
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.callbacks, self.lines = recorder()
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="TailBoom",
+                             instanceName=name)
+        self.fmu.instantiate(loggingOn=True, callbacks=self.callbacks)
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+
+    def get(self, *names):
+        return self.fmu.getReal([self.vr[n] for n in names])
+
+    def messages(self, status):
+        """The messages logged with `status` (3: fmi2Error), in order."""
+        return [m for s, _, m in self.lines if s == status]

@@ -16,9 +16,8 @@ import sys
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
 
-from instances import recorder
+from instances import Slave as Instance
 
 HERE = pathlib.Path(__file__).resolve().parent
 ERROR = 3
@@ -36,23 +35,6 @@ def uniform_file(path, length, columns):
     rows = [f"{psi}, {x!r}, " + ", ".join(repr(v) for _, v in columns) for psi in (0, 180) for x in (0.0, length)]
     path.write_text("# period = revolution\nazimuth [deg], x [m], " + names + "\n" + "\n".join(rows) + "\n")
     return path
-
-
-class Instance:
-    """An fmpy FMI 2.0 slave in initialization mode, logging into `lines`."""
-
-    def __init__(self, fmu, name):
-        md = read_model_description(fmu)
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.callbacks, self.lines = recorder()
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="TailBoom",
-                             instanceName=name)
-        self.fmu.instantiate(loggingOn=True, callbacks=self.callbacks)
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-
-    def get(self, *names):
-        return self.fmu.getReal([self.vr[n] for n in names])
 
 
 @pytest.mark.parametrize("given", ["per length", "coefficient"])
@@ -86,32 +68,24 @@ def test_a_uniform_mean_load_holds_the_static_root_moment_and_shear(fmu, tmp_pat
 PROBE = """
 import json, sys
 sys.path.insert(0, sys.argv[1])
-from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
-from instances import recorder
+from instances import Slave
 
 fmu, hostile, good = sys.argv[2:5]
-md = read_model_description(fmu)
-vr = {v.name: v.valueReference for v in md.modelVariables}
-callbacks, lines = recorder()
-inst = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="TailBoom", instanceName="hostile")
-inst.instantiate(loggingOn=True, callbacks=callbacks)
-inst.setupExperiment(startTime=0.0)
-inst.enterInitializationMode()
+inst = Slave(fmu, "hostile")
 status = 0
 try:
-    inst.setString([vr["loads.file"]], [hostile])
+    inst.fmu.setString([inst.vr["loads.file"]], [hostile])
 except FMICallException as e:
     status = e.status
-refused = [m for s, _, m in lines if s == 3]
-kept = inst.getString([vr["loads.file"]])[0].decode()
-inst.setString([vr["loads.file"]], [good])
-inst.exitInitializationMode()
-inst.doStep(0.0, 1e-3)
-tip = inst.getReal([vr["tip.w"]])[0]
-inst.terminate()
-inst.freeInstance()
+refused = inst.messages(3)
+kept = inst.fmu.getString([inst.vr["loads.file"]])[0].decode()
+inst.fmu.setString([inst.vr["loads.file"]], [good])
+inst.fmu.exitInitializationMode()
+inst.fmu.doStep(0.0, 1e-3)
+(tip,) = inst.get("tip.w")
+inst.fmu.terminate()
+inst.fmu.freeInstance()
 print(json.dumps({"status": status, "refused": refused, "kept": kept, "tip": tip}))
 """
 

@@ -11,12 +11,11 @@ import sys
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-from instances import recorder
+from instances import Slave
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 CLI = ROOT / "target" / "release" / "tailboom"
@@ -40,27 +39,14 @@ def packed(exported):
     return ROOT / "target" / "fmu" / "PyModesBoom.fmu", ROOT / "target" / "fmu" / "fmi3" / "PyModesBoom.fmu"
 
 
-class Instance:
-    """An fmpy FMI 2.0 slave in initialization mode, logging into `lines`."""
-
-    def __init__(self, fmu, name):
-        md = read_model_description(fmu)
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.callbacks, self.lines = recorder()
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="TailBoom",
-                             instanceName=name)
-        self.fmu.instantiate(loggingOn=True, callbacks=self.callbacks)
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
+class Instance(Slave):
+    """A slave in initialization mode, with modes.file at hand."""
 
     def set_file(self, name):
         self.fmu.setString([self.vr["modes.file"]], [str(name)])
 
     def file(self):
         return self.fmu.getString([self.vr["modes.file"]])[0].decode()
-
-    def messages(self, status):
-        return [m for s, _, m in self.lines if s == status]
 
 
 def text_of(exported, edit):
