@@ -28,7 +28,7 @@ fn a_run_with_the_file_is_the_physics_run_to_the_bit() {
     assert_eq!(fmu.exit(), OK, "{:?}", lines("loads-run"));
     let log = lines("loads-run");
     assert!(
-        log.iter().any(|(_, m)| m.contains("loads.file \"wake.csv\": 36 azimuths over a revolution, 14 stations")
+        log.iter().any(|(_, m)| m.contains("loads.file \"wake.csv\": 36 azimuths over one revolution, 14 stations")
             && m.contains("18 of the 18 harmonics it resolves kept")),
         "{log:#?}"
     );

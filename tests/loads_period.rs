@@ -54,7 +54,7 @@ fn run(dir: &std::path::Path, tag: &str, file: &str, period: Option<(i32, bool)>
     fmu.set_int("initialState", 3);
     assert_eq!(fmu.exit(), OK, "{:?}", fmu.logged());
     let said = match period {
-        Some((p, _)) if p != 0 => format!("(loads.period = {p})"),
+        Some((p, _)) if p != 0 => format!("(its period from loads.period = {p})"),
         _ => String::new(),
     };
     assert!(fmu.logged().iter().any(|(_, m)| m.contains("azimuths over") && m.contains(&said)), "{:?}", fmu.logged());

@@ -68,20 +68,7 @@ pub struct LoadsArgs {
 pub fn run(args: &LoadsArgs) -> Result<()> {
     let table = args.period.read(&args.file)?;
     let spectrum = Spectrum::new(&table, args.harmonics);
-    let period = match table.period {
-        Period::Revolution => "one revolution".to_string(),
-        Period::BladePassage => format!("one blade passage of {} blades", table.blades().unwrap_or(0)),
-    };
-    println!(
-        "{}: {} azimuths over {period}, {} stations on [{}, {}] m; {} of {} harmonics kept",
-        args.file.display(),
-        table.azimuths,
-        table.stations.len(),
-        table.stations[0],
-        table.stations[table.stations.len() - 1],
-        spectrum.kept,
-        spectrum.resolved,
-    );
+    println!("{}: {}; {} of {} harmonics kept", args.file.display(), table.extent(), spectrum.kept, spectrum.resolved);
     std::fs::create_dir_all(&args.out.out)?;
     for axis in &spectrum.axes {
         print_axis(&table, axis, args.top);

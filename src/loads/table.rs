@@ -264,6 +264,18 @@ impl Table {
         Samples::parse(text)?.with_period(None)
     }
 
+    /// What the table covers, as the FMU's log and the CLI say it: "36
+    /// azimuths over one revolution, 14 stations on [0, 4] m".
+    pub fn extent(&self) -> String {
+        let period = match self.blades() {
+            None => "one revolution".to_string(),
+            Some(n) => format!("one blade passage of {n} blades"),
+        };
+        let ends = |x: Option<&f64>| x.copied().unwrap_or(f64::NAN);
+        let (first, last) = (ends(self.stations.first()), ends(self.stations.last()));
+        format!("{} azimuths over {period}, {} stations on [{first}, {last}] m", self.azimuths, self.stations.len())
+    }
+
     /// The blade count a blade-passage table was written for, from its span.
     pub fn blades(&self) -> Option<u32> {
         (self.period == Period::BladePassage).then(|| (TAU / self.span).round() as u32)

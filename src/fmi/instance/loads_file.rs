@@ -8,7 +8,7 @@ use super::{refuse, Instance, Outcome, Status};
 use crate::fmi::loads_file;
 use crate::fmi::snapshot::Snapshot;
 use crate::fmi::variables::{Value, LOADS_FILE};
-use crate::loads::table::{Period, Samples};
+use crate::loads::table::Samples;
 use crate::physics::boom::Boom;
 use std::sync::Arc;
 
@@ -48,20 +48,13 @@ impl Instance {
         let table = &loads.table;
         let name = loads_file::quoted(&self.load_file_name(&self.values));
         let s = &loads.spectrum;
-        let mut period = match table.period {
-            Period::Revolution => "a revolution".to_string(),
-            Period::BladePassage => format!("a blade passage of {} blades", table.blades().unwrap_or(0)),
+        let period = match boom.config.loads.period {
+            Some(p) => format!(" (its period from loads.period = {})", p.code()),
+            None => String::new(),
         };
-        if let Some(p) = boom.config.loads.period {
-            period += &format!(" (loads.period = {})", p.code());
-        }
         let line = format!(
-            "{name}: {} azimuths over {period}, {} stations on [{}, {}] m; {} of the {} harmonics it resolves kept, \
-             scaled by loads.scale = {}",
-            table.azimuths,
-            table.stations.len(),
-            table.stations[0],
-            table.stations[table.stations.len() - 1],
+            "{name}: {}{period}; {} of the {} harmonics it resolves kept, scaled by loads.scale = {}",
+            table.extent(),
             s.kept,
             s.resolved,
             boom.config.loads.scale
