@@ -2,8 +2,9 @@
 //! harmonics (80 azimuths a revolution) in all three axes on 10 modes in
 //! each plane, at 20 and at 200 stations (the step's cost follows harmonics
 //! × modes, not the table's size), at 10 and 20 harmonics, on 2 and 5 modes
-//! a plane, beside eq. (2)'s built-in step on the same boom; and the cost of
-//! making the load (DFT, exact projection) at each table size.
+//! a plane, beside eq. (2)'s built-in step on the same boom; both again when
+//! the step size changes every step; and the cost of making the load (DFT,
+//! exact projection) at each table size.
 
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion};
 use std::fmt::Write;
@@ -58,6 +59,22 @@ fn step(c: &mut Criterion) {
     group.finish();
 }
 
+/// A master whose step size changes every step (alternating 1 ms and 1.1 ms):
+/// each harmonic's response over the step is made again for every mode.
+fn new_step_size(c: &mut Criterion) {
+    let mut group = c.benchmark_group("loads_step_new_size");
+    let mut eq2 = config();
+    eq2.rotor.enabled = true;
+    for (name, config) in [("eq2", eq2), ("file_40h_20st", with_file(20, 0))] {
+        let mut sim = Simulation::new(config).unwrap();
+        let mut sizes = [H, 1.1 * H].into_iter().cycle();
+        group.bench_function(BenchmarkId::from_parameter(name), |b| {
+            b.iter(|| black_box(sim.step(sizes.next().unwrap_or(H))))
+        });
+    }
+    group.finish();
+}
+
 fn make(c: &mut Criterion) {
     let mut group = c.benchmark_group("loads_make");
     group.sample_size(10);
@@ -73,6 +90,6 @@ fn make(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().warm_up_time(std::time::Duration::from_millis(500)).measurement_time(std::time::Duration::from_secs(2));
-    targets = step, make
+    targets = step, new_step_size, make
 }
 criterion_main!(benches);
