@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::loads_fmu::{OUTPUTS, WAKE};
+use common::loads_fmu::{bare, OUTPUTS, WAKE};
 use common::modes_file::{fmu_build, temp_dir, valid, write};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -80,13 +80,6 @@ fn integer(imp: &Fmi2Import, inst: &mut InstanceCS, name: &str) -> i32 {
     let mut got = [0];
     inst.get_integer(&[vr(imp, name)], &mut got).unwrap();
     got[0]
-}
-
-/// `text` without its `# period = …` line.
-fn bare(text: &str) -> String {
-    let lines: Vec<&str> = text.lines().filter(|l| !l.trim_start().starts_with("# period")).collect();
-    assert!(lines.len() < text.lines().count(), "the text had a period line");
-    lines.join("\n") + "\n"
 }
 
 #[test]

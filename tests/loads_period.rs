@@ -8,15 +8,8 @@
 //! an invalid code is refused by name and value; the instance stays usable.
 
 mod common;
-use common::loads_fmu::{Fmu, ERROR, OK, WAKE};
+use common::loads_fmu::{bare, Fmu, ERROR, OK, WAKE};
 use common::modes_file::{temp_dir, write};
-
-/// `text` without its `# period = …` line.
-fn bare(text: &str) -> String {
-    let lines: Vec<&str> = text.lines().filter(|l| !l.trim_start().starts_with("# period")).collect();
-    assert!(lines.len() < text.lines().count(), "the text had a period line");
-    lines.join("\n") + "\n"
-}
 
 /// 8 azimuths `step` deg apart at 3 stations, in c_z, under the header line `period` (None: none):
 /// a blade passage of 4 blades (90 deg) at a step of 11.25 deg.

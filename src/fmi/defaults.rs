@@ -4,8 +4,9 @@
 //! description those start values give, so the variant has its own GUID
 //! (FMI 3.0: instantiation token); at instantiation the library reads the
 //! file back from the resource location and recognises the variant by it.
-//! `fmu-build --modes FILE --loads FILE --name NAME` makes such a file for a
-//! modal model file and a load file (`packed.rs`), which the FMU then carries beside it.
+//! `fmu-build --modes FILE` and/or `--loads FILE`, with `--name NAME`, makes
+//! such a file for a modal model file, a load file or both (`packed.rs`),
+//! which the FMU then carries beside it.
 
 use super::model::{Model, MODELS, TAIL_BOOM};
 use super::variables::{Kind, Value};

@@ -256,12 +256,6 @@ impl Boom {
         self.side(Plane::Vertical).rigid[0]
     }
 
-    /// Blade-passage angle θ(t) = φ + NΩt of the rotor load.
-    pub fn rotor_angle(&self, t: f64) -> f64 {
-        let rotor = &self.config.rotor;
-        rotor.phase + rotor.blade_rate() * t
-    }
-
     /// N Ω t0, the paper's dimensionless blade-passage frequency.
     pub fn n_omega_bar(&self) -> f64 {
         let rotor = &self.config.rotor;

@@ -455,9 +455,9 @@ impl Family {
     }
 
     /// Advances the modes by `h` > 0 exactly: inputs held (or ramped at
-    /// their rates) over the step, the built-in loads integrated in closed
-    /// form. The caller moves the clock, then the phasors. False if the state
-    /// (or a ramped load) overflowed.
+    /// their rates) over the step, the periodic loads (eq. (2), the tail
+    /// rotor, a load file) integrated in closed form. The caller moves the
+    /// clock, then the phasors. False if the state (or a ramped load) overflowed.
     #[inline]
     pub fn step(&mut self, h: f64) -> bool {
         self.idle || self.step_moving(h)

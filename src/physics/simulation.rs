@@ -40,7 +40,7 @@ pub struct Simulation {
     families: [Family; 3],
     /// Where each plane is: its family and side ([`Plane::ALL`] order).
     places: [(usize, usize); 3],
-    /// Whether any family's built-in loads turn with time.
+    /// Whether any family has a periodic load, turning with time.
     turning: bool,
 }
 

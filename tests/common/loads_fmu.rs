@@ -21,6 +21,13 @@ pub const WAKE: &str = include_str!("../data/loads/wake_lag.csv");
 /// The outputs the tests compare: tip and root of every plane.
 pub const OUTPUTS: [&str; 6] = ["tip.w", "tip.v", "tip.phi", "root.M", "root.M_lat", "root.Q"];
 
+/// `text` without its `# period = …` line.
+pub fn bare(text: &str) -> String {
+    let lines: Vec<&str> = text.lines().filter(|l| !l.trim_start().starts_with("# period")).collect();
+    assert!(lines.len() < text.lines().count(), "the text had a period line");
+    lines.join("\n") + "\n"
+}
+
 pub fn vr(name: &str) -> u32 {
     by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
 }

@@ -16,7 +16,8 @@ pub(super) fn loads_file(b: &mut Builder) {
         LOADS_FILE,
         Value::String("".into()),
         // The instance reads the file (it knows the FMU's resources folder)
-        // and hands the boom the table; the name alone configures nothing.
+        // and hands the boom its rows (the boom makes the table at the
+        // period they close on); the name alone configures nothing.
         |_, _| Ok(()),
         "Periodic load file (CSV of sectional loads by azimuth and station, docs/loads-file.md): a path, or a name \
          in the FMU's resources folder; empty: none. Its azimuth is the main rotor's (rotor.f, rotor.phase, \
