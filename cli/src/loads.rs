@@ -10,6 +10,7 @@ use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::Args;
 use std::path::{Path, PathBuf};
 use tailboom::loads::fourier::{AxisHarmonics, Spectrum};
+use tailboom::loads::period::PARAMETER;
 use tailboom::loads::table::{self, Period, Table};
 
 /// `--period`: what a load file's rows cover, as the FMU's `loads.period` says it.
@@ -30,13 +31,17 @@ impl PeriodArgs {
     pub fn parameter(&self, file: Option<&Path>) -> Result<Option<(String, String)>> {
         match (self.period, file) {
             (Some(_), None) => bail!("--period goes with a load file: give --loads FILE"),
-            (p, _) => Ok(p.map(|p| (tailboom::loads::period::PARAMETER.to_string(), p.code().to_string()))),
+            (p, _) => Ok(p.map(|p| (PARAMETER.to_string(), p.code().to_string()))),
         }
     }
 
     /// The table of the load file at `path`, over --period (or its header's).
+    /// A refusal that names the FMU's parameter says which option is it here.
     pub fn read(&self, path: &Path) -> Result<Table> {
-        table::read(path, self.period).map_err(|e| anyhow!(e))
+        table::read(path, self.period).map_err(|e| match e.to_string() {
+            m if m.contains(PARAMETER) => anyhow!("{m} [{PARAMETER} is --period revolution|blade-passage here]"),
+            m => anyhow!(m),
+        })
     }
 }
 

@@ -126,6 +126,7 @@ fn period_gives_a_file_without_its_period_line_its_period_and_goes_only_with_a_l
     std::fs::write(&bare, text.lines().filter(|l| !l.starts_with("# period")).collect::<Vec<_>>().join("\n")).unwrap();
     let e = refused(&["loads", "--file", s(&bare), "--out", s(&out)]);
     assert!(e.contains("no period: add a line `# period = revolution`"), "{e}");
+    assert!(e.contains("[loads.period is --period revolution|blade-passage here]"), "the option named: {e}");
     let given = tailboom(&["loads", "--file", s(&bare), "--period", "revolution", "--out", s(&out)]);
     let header = tailboom(&["loads", "--file", WAKE, "--out", s(&out)]);
     let first = |t: &str| t.lines().skip(1).collect::<Vec<_>>().join("\n");
@@ -133,6 +134,7 @@ fn period_gives_a_file_without_its_period_line_its_period_and_goes_only_with_a_l
     assert_eq!(first(&given), first(&header), "the same content as the file with its line");
     let e = refused(&["loads", "--file", WAKE, "--period", "blade-passage", "--out", s(&out)]);
     assert!(e.contains("line 2: period = revolution, and loads.period = 2 (one blade passage)"), "{e}");
+    assert!(e.contains("is --period revolution|blade-passage here"), "{e}");
     let e = refused(&["simulate", "--period", "revolution", "--duration", "0.1", "--out", s(&out)]);
     assert!(e.contains("--period goes with a load file"), "{e}");
     let e = refused(&["campbell", "--period", "sideways", "--loads", WAKE, "--out", s(&out)]);
