@@ -53,16 +53,12 @@ impl Period {
 
     /// The period `loads.period` = `code` gives: None for 0, as the file's header says.
     pub fn from_code(code: i32) -> Result<Option<Period>, ParamError> {
-        match code {
-            0 => Ok(None),
-            1 => Ok(Some(Period::Revolution)),
-            2 => Ok(Some(Period::BladePassage)),
-            _ => Err(ParamError::new(
-                PARAMETER,
-                code.into(),
-                "must be 0 (as the load file's header says), 1 (one revolution) or 2 (one blade passage)",
-            )),
+        if code == 0 {
+            return Ok(None);
         }
+        let why = "must be 0 (as the load file's header says), 1 (one revolution) or 2 (one blade passage)";
+        let period = Period::ALL.into_iter().find(|p| p.code() == code);
+        period.map(Some).ok_or_else(|| ParamError::new(PARAMETER, code.into(), why))
     }
 }
 

@@ -360,10 +360,9 @@ fn key_value(n: usize, comment: &str) -> Result<Option<Period>, TableError> {
     let Some((key, value)) = comment.split_once('=') else { return Ok(None) };
     let (key, value) = (key.trim(), value.trim());
     match key {
-        "period" => match value {
-            "revolution" => Ok(Some(Period::Revolution)),
-            "blade passage" => Ok(Some(Period::BladePassage)),
-            _ => refuse(n, format!("period = {}: must be \"revolution\" or \"blade passage\"", shown(value))),
+        "period" => match Period::ALL.into_iter().find(|p| p.name() == value) {
+            Some(p) => Ok(Some(p)),
+            None => refuse(n, format!("period = {}: must be \"revolution\" or \"blade passage\"", shown(value))),
         },
         _ => refuse(n, format!("{} = {}: no such key (only period)", plain(key), shown(value))),
     }
