@@ -53,6 +53,17 @@ pub fn builtin_rotor_load(rotor: bool, own: bool) -> bool {
     rotor || !own
 }
 
+/// The periodic loads a run is under, as its title and table name them: eq. (2) (`rotor`), a load
+/// file (`file`), both or neither.
+pub fn periodic_name(rotor: bool, file: bool) -> &'static str {
+    match (rotor, file) {
+        (true, false) => "paper rotor load",
+        (true, true) => "load file + rotor",
+        (false, true) => "load file",
+        (false, false) => "no periodic load",
+    }
+}
+
 #[derive(Args, Debug)]
 pub struct LoadsArgs {
     /// The periodic load file (docs/loads-file.md)

@@ -226,16 +226,12 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let title = format!(
         "TailBoom.fmu: {boom}{}",
         match (&args.load, random, setup.rotor) {
-            (_, true, true) => ", random loads + rotor",
-            (_, true, false) => ", random loads",
-            (Some(_), _, true) => ", load history + rotor",
-            (Some(_), _, false) => ", load history",
-            (None, _, true) if args.run.loads.is_some() => ", load file + rotor",
-            (None, _, false) => ", load file",
-            (None, _, true) => ", paper rotor load",
-        }
-        .to_string()
-            + if args.tail_rotor { " + tail rotor" } else { "" }
+            (_, true, true) => ", random loads + rotor".to_string(),
+            (_, true, false) => ", random loads".to_string(),
+            (Some(_), _, true) => ", load history + rotor".to_string(),
+            (Some(_), _, false) => ", load history".to_string(),
+            (None, _, rotor) => format!(", {}", crate::loads::periodic_name(rotor, args.run.loads.is_some())),
+        } + if args.tail_rotor { " + tail rotor" } else { "" }
             + match args.run.start {
                 Start::Rest => "",
                 Start::Static => ", static start",

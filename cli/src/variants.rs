@@ -82,11 +82,7 @@ fn dominant_mode(trace: &Trace) -> Option<usize> {
 /// The load the variants run under: eq. (2) unless --loads turned it off (`RunArgs::rotor_load`).
 fn load_name(setup: &Setup) -> &'static str {
     let file = setup.params.iter().any(|(name, _)| name == "loads.file");
-    match (setup.rotor, file) {
-        (true, false) => "paper rotor load",
-        (true, true) => "paper rotor load and the load file",
-        (false, _) => "the load file",
-    }
+    crate::loads::periodic_name(setup.rotor, file)
 }
 
 fn seconds(s: Option<f64>) -> String {
