@@ -159,12 +159,7 @@ impl Family {
     pub fn new(basis: Arc<Basis>, periodic: Vec<Arc<PeriodicLoad>>, time: f64) -> Family {
         let (n, sides) = (basis.modes.len(), basis.sides.len());
         let mean_of = |l: &PeriodicLoad, n: usize| l.modal[n].first().map_or(0.0, |a| a.re);
-        let mean = (0..n)
-            .map(|k| match periodic.split_first() {
-                Some((first, rest)) => rest.iter().fold(mean_of(first, k), |s, l| s + mean_of(l, k)),
-                None => 0.0,
-            })
-            .collect();
+        let mean = (0..n).map(|k| periodic.iter().map(|l| mean_of(l, k)).reduce(|s, m| s + m).unwrap_or(0.0)).collect();
         let periodic: Vec<Turning> = periodic.into_iter().map(|l| Turning::new(l, time)).collect();
         let turning = !periodic.is_empty();
         let terms =
